@@ -1,0 +1,18 @@
+"""vbi: vehicle-bridge interaction dynamics under uncertain parameters.
+
+The package has two halves that never import each other's internals:
+
+* physics (:mod:`vbi.bridge`, :mod:`vbi.vehicles`, :mod:`vbi.road`, :mod:`vbi.solvers`)
+  exposes a :class:`vbi.model.Model`: ``response(theta) -> (batch, time)`` and exact
+  sensitivities;
+* uncertainty (:mod:`vbi.uq`) takes any model: Monte Carlo (MCSM), perturbation (RVFMM,
+  first and second order), interval and hybrid methods.
+
+Units are SI throughout; deflection is positive downward.
+"""
+
+__version__ = "0.1.0"
+
+from vbi.model import Model, build_model  # noqa: E402,F401
+
+__all__ = ["Model", "build_model", "__version__"]

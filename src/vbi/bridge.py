@@ -1,0 +1,75 @@
+"""Simply supported Euler-Bernoulli beam with analytic modes (thesis Eqs 2.5-2.12).
+
+Mode shapes ``phi_j(x) = sin(j pi x / L)`` (Eq 2.6), natural frequencies
+``omega_j = (j pi / L)^2 sqrt(E I / rho)`` (Eq 2.12), ``rho`` the mass per unit length (kg/m),
+modal damping ratio ``zeta`` (Wilson's hypothesis, Eq 2.11). Modal mass per unit modal
+coordinate is ``rho L / 2`` so a point force ``P`` at ``x_P`` gives the modal force
+``2 P phi_j(x_P) / (rho L)`` (Eq 2.13).
+
+All functions broadcast: parameters may be scalars or arrays of shape ``(batch,)`` (real or
+complex, the latter for complex-step sensitivities).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+BRIDGE_PARAMETERS = ("L", "E", "I", "rho", "zeta")
+
+
+@dataclass(frozen=True)
+class ModalBeam:
+    """Analytic modal model of a simply supported beam.
+
+    Parameters
+    ----------
+    n_modes : number of retained modes ``j = 1..n_modes``.
+    """
+
+    n_modes: int = 10
+
+    @property
+    def j(self) -> np.ndarray:
+        return np.arange(1, self.n_modes + 1, dtype=float)
+
+    def omega(self, L, E, I, rho):
+        """Natural circular frequencies, Eq 2.12, shape ``(batch, n_modes)``."""
+        L, E, I, rho = (np.asarray(a)[..., None] for a in (L, E, I, rho))
+        return (self.j * np.pi / L) ** 2 * np.sqrt(E * I / rho)
+
+    def shapes(self, x, L):
+        """Mode shapes ``sin(j pi x / L)`` at positions ``x`` (any shape) -> ``(..., n_modes)``.
+
+        Zero outside the span ``0 <= x <= L`` (the load is not on the bridge).
+        """
+        x = np.asarray(x)
+        L = np.asarray(L)
+        xr = np.real(x)
+        on = (xr >= 0.0) & (xr <= np.real(L))
+        return np.where(on[..., None], np.sin(self.j * np.pi * x[..., None] / L[..., None]), 0.0)
+
+    def shape_slopes(self, x, L):
+        """d phi_j / dx at ``x`` -> ``(..., n_modes)``, zero off the span."""
+        x = np.asarray(x)
+        L = np.asarray(L)
+        xr = np.real(x)
+        on = (xr >= 0.0) & (xr <= np.real(L))
+        k = self.j * np.pi / L[..., None]
+        return np.where(on[..., None], k * np.cos(k * x[..., None]), 0.0)
+
+
+def static_deflection(P, a, x, L, E, I):
+    """Static deflection (positive downward) at ``x`` under a point load ``P`` at ``a``.
+
+    ``w = P b x (L^2 - b^2 - x^2) / (6 L E I)`` for ``x <= a`` with ``b = L - a`` and the
+    mirror image for ``x > a`` (e.g. Gere & Timoshenko). Midspan load: ``P L^3 / (48 E I)``.
+    """
+    a = np.asarray(a, dtype=float)
+    x = np.asarray(x, dtype=float)
+    b = L - a
+    left = P * b * x * (L**2 - b**2 - x**2) / (6 * L * E * I)
+    xr = L - x
+    right = P * a * xr * (L**2 - a**2 - xr**2) / (6 * L * E * I)
+    return np.where(x <= a, left, right)

@@ -1,0 +1,1 @@
+"""Solvers: the thesis's decoupled moving-load solution and the fully coupled Newmark solver."""
