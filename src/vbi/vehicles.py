@@ -153,8 +153,10 @@ class HalfCar(Vehicle):
             P = (p["m1"] + p["m2"] + (p["a1"] + p["a2"]) * p["m_v"]) * g
             return [Axle(offset=0.0, dof=None, k_t=0.0, c_t=0.0, P=P)]
         return [
-            Axle(offset=0.0, dof=2, k_t=p["k_t1"], c_t=p["c_t1"], P=(p["m1"] + p["a2"] * p["m_v"]) * g),
-            Axle(offset=p["S"], dof=3, k_t=p["k_t2"], c_t=p["c_t2"], P=(p["m2"] + p["a1"] * p["m_v"]) * g),
+            Axle(offset=0.0, dof=2, k_t=p["k_t1"], c_t=p["c_t1"],
+                 P=(p["m1"] + p["a2"] * p["m_v"]) * g),
+            Axle(offset=p["S"], dof=3, k_t=p["k_t2"], c_t=p["c_t2"],
+                 P=(p["m2"] + p["a1"] * p["m_v"]) * g),
         ]
 
     def matrices(self, p):
