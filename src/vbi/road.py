@@ -41,7 +41,8 @@ class RoadProfile:
 
 
 def _phases(n: int, seed: int) -> np.ndarray:
-    return np.random.default_rng(seed).uniform(0.0, 2.0 * np.pi, size=n)
+    # stream 1 of the case seed: independent of the Monte Carlo stream (vbi.uq.sampling)
+    return np.random.default_rng([seed, 1]).uniform(0.0, 2.0 * np.pi, size=n)
 
 
 def thesis_profile(L: float, A_r: float = 2e-6, n_harmonics: int = 200, seed: int = 0,

@@ -1,0 +1,113 @@
+"""NetCDF outputs (SPEC.md "Outputs"): CF-style attributes, provenance, atomic writes."""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import os
+import tempfile
+from collections.abc import Mapping
+from pathlib import Path
+
+import numpy as np
+import xarray as xr
+
+import vbi
+
+ENGINE = "netcdf4"
+
+#: long names and units of every variable the methods write
+VARIABLES = {
+    "deflection": ("deflection at x, positive downward", "m"),
+    "mean": ("mean of the deflection at x, positive downward", "m"),
+    "std": ("standard deviation of the deflection at x", "m"),
+    "mean_se": ("Monte Carlo standard error of the mean", "m"),
+    "std_se": ("Monte Carlo standard error of the standard deviation", "m"),
+    "midpoint": ("interval midpoint of the deflection at x", "m"),
+    "lower": ("lower bound of the deflection at x", "m"),
+    "upper": ("upper bound of the deflection at x", "m"),
+    "mean_lower": ("lower bound of the mean deflection at x", "m"),
+    "mean_upper": ("upper bound of the mean deflection at x", "m"),
+    "std_lower": ("lower bound of the standard deviation of the deflection at x", "m"),
+    "std_upper": ("upper bound of the standard deviation of the deflection at x", "m"),
+    "contact_force": ("force of each axle on the deck, positive downward", "N"),
+    "sensitivity": ("derivative of the deflection with respect to each random parameter",
+                    "m per parameter unit"),
+}
+
+
+def sha256(obj) -> str:
+    """SHA-256 of a canonical JSON dump (sorted keys) of ``obj``."""
+    blob = json.dumps(obj, sort_keys=True, default=_json_default, separators=(",", ":"))
+    return hashlib.sha256(blob.encode()).hexdigest()
+
+
+def _json_default(o):
+    if isinstance(o, np.generic):
+        return o.item()
+    if isinstance(o, np.ndarray):
+        return o.tolist()
+    raise TypeError(f"not JSON serialisable: {type(o)}")
+
+
+def make_dataset(time: np.ndarray, data: Mapping[str, object], *, method: str, case: str,
+                 case_config: Mapping, seed: int, extra_attrs: Mapping | None = None,
+                 coords: Mapping | None = None) -> xr.Dataset:
+    """Dataset with coordinate ``time`` (s); ``data`` maps a name in :data:`VARIABLES` to an
+    array over ``time`` or to ``(dims, array)``."""
+    ds = xr.Dataset(coords={"time": ("time", np.asarray(time, float))})
+    ds["time"].attrs.update(units="s", long_name="time since the front axle entered the span",
+                            standard_name="time")
+    for k, v in (coords or {}).items():
+        ds = ds.assign_coords({k: v})
+    for name, val in data.items():
+        dims, arr = val if isinstance(val, tuple) else (("time",), val)
+        long_name, units = VARIABLES[name]
+        ds[name] = (dims, np.asarray(np.real(arr), dtype=float))
+        ds[name].attrs.update(long_name=long_name, units=units)
+    ds.attrs.update({
+        "Conventions": "CF-1.8",
+        "title": f"vbi {method} result for case {case}",
+        "vbi_version": vbi.__version__,
+        "method": method,
+        "case": case,
+        "config_sha256": sha256(case_config),
+        "seed": int(seed),
+    })
+    for k, v in (extra_attrs or {}).items():
+        ds.attrs[k] = v
+    return ds
+
+
+def write_dataset(ds: xr.Dataset, path: str | os.PathLike) -> Path:
+    """Write ``ds`` to ``path`` atomically: a temporary file in the same directory, then
+    ``os.replace``, so an interrupted write never leaves a partial ``path``."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+    os.close(fd)
+    try:
+        ds.to_netcdf(tmp, engine=ENGINE)
+        os.replace(tmp, path)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+    return path
+
+
+class StaleOutputError(RuntimeError):
+    """A NetCDF output is unreadable or was written by another vbi version."""
+
+
+def read_dataset(path: str | os.PathLike, *, check_version: bool = True) -> xr.Dataset:
+    """Open and load a vbi NetCDF file; raise :class:`StaleOutputError` if it is corrupt or
+    from another vbi version."""
+    try:
+        with xr.open_dataset(path, engine=ENGINE) as ds:
+            ds = ds.load()
+    except Exception as exc:  # corrupt / truncated file
+        raise StaleOutputError(f"{path}: unreadable NetCDF ({exc})") from exc
+    if check_version and ds.attrs.get("vbi_version") != vbi.__version__:
+        raise StaleOutputError(f"{path}: written by vbi {ds.attrs.get('vbi_version')!r}, "
+                               f"this is {vbi.__version__}")
+    return ds

@@ -1,0 +1,49 @@
+"""Random variable functional moment method (RVFMM), thesis Section 2.4 (Eqs 2.35-2.56).
+
+For independent Gaussian parameters ``theta_i ~ N(mu_i, sigma_i^2)`` and a response
+``W(theta)`` expanded about the mean:
+
+* first order (the thesis): ``E[W] = W(mu)``, ``Var[W] = sum_i (dW/dtheta_i)^2 sigma_i^2``;
+* second order (the thesis's "accuracy can be improved" extension): with the Hessian
+  ``H``, ``E[W] = W(mu) + 1/2 sum_i H_ii sigma_i^2`` and
+  ``Var[W] = sum_i g_i^2 sigma_i^2 + 1/2 sum_ij H_ij^2 sigma_i^2 sigma_j^2``, exact for a
+  quadratic response of Gaussian inputs.
+
+The thesis writes the sensitivities out by hand (Eqs 2.36, 2.40-2.45, with the typos listed in
+ERRATA.md); here they come from the model (exact complex step or DDM), which removes that
+source of error.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass
+
+import numpy as np
+
+
+@dataclass
+class PerturbationResult:
+    mean: np.ndarray
+    std: np.ndarray
+    gradient: np.ndarray  # (k, nt)
+    names: tuple[str, ...]
+
+
+def rvfmm(model, random_std: Mapping[str, float], order: int = 1,
+          at: Mapping[str, float] | None = None) -> PerturbationResult:
+    """First- (``order=1``) or second-order (``order=2``) mean and std of the response."""
+    if order not in (1, 2):
+        raise ValueError(f"order must be 1 or 2, got {order}")
+    names = tuple(random_std)
+    sig = np.array([float(random_std[k]) for k in names])[:, None]
+    W0 = model.response(at)[0].real
+    J = model.jacobian(names, at)[0]
+    var = np.sum((J * sig) ** 2, axis=0)
+    mean = W0
+    if order == 2:
+        H = model.hessian(names, at)[0]
+        s2 = sig[:, 0] ** 2
+        mean = W0 + 0.5 * np.einsum("iit,i->t", H, s2)
+        var = var + 0.5 * np.einsum("ijt,i,j->t", H**2, s2, s2)
+    return PerturbationResult(mean, np.sqrt(var), J, names)
