@@ -9,6 +9,7 @@ import time as _time
 from collections.abc import Mapping
 
 import numpy as np
+import xarray as xr
 
 from vbi.io import make_dataset
 from vbi.model import build_model
@@ -21,11 +22,12 @@ IMPLEMENTED = ("deterministic", "mcsm", "rvfmm", "rvfmm2")
 
 def random_std(case: Mapping, model) -> dict[str, float]:
     """``{name: sigma}`` from the case's ``random: {name: {cov}}`` (mean = nominal)."""
-    return {k: float(v["cov"]) * abs(model.nominal[k]) for k, v in (case.get("random") or {}).items()}
+    spec = case.get("random") or {}
+    return {k: float(v["cov"]) * abs(model.nominal[k]) for k, v in spec.items()}
 
 
 def run_method(case: Mapping, method: str, *, case_id: str = "case", progress: bool = False,
-               solver: str | None = None) -> "xarray.Dataset":  # noqa: F821
+               solver: str | None = None) -> xr.Dataset:
     """Run ``method`` on one validated case and return its Dataset (SPEC.md "Outputs").
 
     ``solver`` overrides the case's solver (the workflow uses it for the coupled-vs-decoupled
