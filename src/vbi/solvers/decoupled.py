@@ -53,27 +53,32 @@ def _as_batch(*arrays):
     return [np.broadcast_to(a, shape).astype(dtype, copy=False) for a in arrs], shape[0], dtype
 
 
-def _exp_lambda_t(lam, t0, dt, n):
-    """exp(lam * (t0 + i dt)) for i = 0..n-1 via blocks: returns (nb, nm, n)."""
-    nblk = -(-n // _BLOCK)
-    r = np.arange(_BLOCK) * dt
-    m = np.arange(nblk) * (_BLOCK * dt)
-    fine = np.exp(lam[..., None] * r)  # (nb, nm, B)
-    coarse = np.exp(lam[..., None] * (t0 + m))  # (nb, nm, nblk)
-    return fine, coarse, nblk
+def _powers(base, first, n):
+    """``first * base**i`` for i = 0..n-1 along a new last axis, by cumulative products
+    (relative error ~ n * eps, far cheaper than n complex exponentials)."""
+    steps = np.empty(base.shape + (n,), dtype=complex)
+    steps[..., 0] = first
+    steps[..., 1:] = base[..., None]
+    return np.cumprod(steps, axis=-1)
 
 
-def _modal_sum_exp(D, lam, t0, dt, n):
-    """sum_j D_j exp(lam_j (t0 + i dt)), i=0..n-1, for D, lam of shape (nb, nm) -> (nb, n).
+def _modal_sum_exp_real(D, lam, t0, dt, n):
+    """``Re sum_j D_j exp(lam_j (t0 + i dt))``, i = 0..n-1, for ``D, lam`` of shape (nb, nm).
 
-    Written as a batched matrix product (nb, nblk, nm) @ (nb, nm, B) so BLAS does the work.
+    Time is split into blocks of ``_BLOCK`` points, ``exp(lam t) = exp(lam T_m) exp(lam r dt)``,
+    so the modal sum becomes one real batched matrix product
+    ``[Re L, -Im L] (nb, nblk, 2 nm) @ [Re R; Im R] (nb, 2 nm, B)``.
     """
+    nb, nm = D.shape
     if n <= 0:
-        return np.zeros(D.shape[:1] + (0,), dtype=np.result_type(D, lam))
-    fine, coarse, nblk = _exp_lambda_t(lam, t0, dt, n)
-    left = (D[..., None] * coarse).transpose(0, 2, 1)  # (nb, nblk, nm)
-    out = np.matmul(left, fine)  # (nb, nblk, B)
-    return out.reshape(out.shape[0], -1)[:, :n]
+        return np.zeros((nb, 0))
+    nblk = -(-n // _BLOCK)
+    fine = _powers(np.exp(lam * dt), np.ones_like(lam), _BLOCK)  # (nb, nm, B)
+    coarse = _powers(np.exp(lam * (_BLOCK * dt)), D * np.exp(lam * t0), nblk)  # (nb, nm, nblk)
+    left = np.concatenate([coarse.real, -coarse.imag], axis=1).transpose(0, 2, 1)
+    right = np.concatenate([fine.real, fine.imag], axis=1)
+    out = np.matmul(left, right)  # (nb, nblk, B)
+    return out.reshape(nb, -1)[:, :n]
 
 
 def unit_load_responses(beam: ModalBeam, L, E, I, rho, zeta, offsets, v: float, x: float,
@@ -131,11 +136,12 @@ def unit_load_responses(beam: ModalBeam, L, E, I, rho, zeta, offsets, v: float, 
         k_out = int(np.searchsorted(t, ta + Tr + 1e-12))  # first index after the exit
         # forced (particular) part on the span: sum_j phi_j (A_j sin + B_j cos)(Om_j tau)
         tau = t[k_in:k_out] - ta
-        arg = Om[..., None] * tau  # (nb, nm, n_on)
-        if nb > 1 and not np.iscomplexobj(Om) and np.all(Om == Om[:1]):
-            s, c = np.sin(arg[0]), np.cos(arg[0])
-            forced = (A * phi_x) @ s + (B * phi_x) @ c
+        if not cplx and np.all(Om == Om[:1]):  # one set of load frequencies for the batch
+            arg = Om[0][:, None] * tau  # (nm, n_on)
+            coef = np.concatenate([A * phi_x, B * phi_x], axis=1)  # (nb, 2 nm)
+            forced = coef @ np.concatenate([np.sin(arg), np.cos(arg)], axis=0)
         else:
+            arg = Om[..., None] * tau  # (nb, nm, n_on)
             forced = np.einsum("bj,bjt->bt", A * phi_x, np.sin(arg)) + np.einsum(
                 "bj,bjt->bt", B * phi_x, np.cos(arg))
         for (H1, H2, t_ref), k0, k1 in (((C1, C2, 0.0), k_in, k_out),
@@ -150,7 +156,7 @@ def unit_load_responses(beam: ModalBeam, L, E, I, rho, zeta, offsets, v: float, 
                 h = np.einsum("bj,bjt->bt", H1 * phi_x, ee * np.cos(wd[..., None] * sl)) + \
                     np.einsum("bj,bjt->bt", H2 * phi_x, ee * np.sin(wd[..., None] * sl))
             else:  # Re((H1 - i H2) exp(lam s)), blocked so that BLAS does the modal sum
-                h = np.real(_modal_sum_exp((H1 - 1j * H2) * phi_x, lam, s0, dt, n))
+                h = _modal_sum_exp_real((H1 - 1j * H2) * phi_x, lam, s0, dt, n)
             out[:, a, k0:k1] += h
         out[:, a, k_in:k_out] += forced
     return out
