@@ -100,21 +100,48 @@ class Model:
         return [p[k] for k in BRIDGE_KEYS]
 
     def _decoupled(self, p, nb):
+        coef = self.load_coefficients((p, nb))  # (nb or 1, n_c)
+        B = self.load_basis((p, nb))  # (nbb, n_c, nt)
+        return np.broadcast_to(np.einsum("bc,bct->bt", coef, B), (nb, self.time.size))
+
+    # -- superposition (decoupled solver) -------------------------------------------------
+    @property
+    def basis_parameters(self) -> tuple[str, ...]:
+        """Parameters the decoupled unit responses depend on (bridge and axle geometry);
+        every other parameter enters only through the load coefficients, linearly."""
+        return BRIDGE_KEYS + self.vehicle.geometry
+
+    def load_coefficients(self, theta: Mapping | None = None) -> np.ndarray:
+        """Coefficients ``c`` of the decoupled response ``W = sum_c c_c B_c(t)``: the static
+        axle loads ``P_a`` and, on a rough road, each axle's ``k_t`` and ``c_t`` (Eq 2.32).
+        Shape ``(nb, n_c)``."""
+        p, nb = theta if isinstance(theta, tuple) else self._params(theta)
+        axles = self.vehicle.axles(p, self.contact)
+        cols = [a.P for a in axles]
+        if self.road is not None:
+            cols += [a.k_t for a in axles] + [a.c_t for a in axles]
+        cols = np.broadcast_arrays(*[np.asarray(c) for c in cols])
+        return np.stack([np.atleast_1d(c) for c in cols], axis=-1)
+
+    def load_basis(self, theta: Mapping | None = None) -> np.ndarray:
+        """Unit responses ``B_c(t)`` matching :meth:`load_coefficients`, ``(nbb, n_c, nt)``;
+        ``nbb = 1`` when the basis parameters do not vary over the batch."""
+        p, nb = theta if isinstance(theta, tuple) else self._params(theta)
+        if self.solver != "decoupled":
+            raise ValueError("load_basis: superposition needs the decoupled solver")
         axles = self.vehicle.axles(p, self.contact)
         offsets = [float(np.real(np.ravel(a.offset)[0])) for a in axles]
-        nbb = nb if self._varies(p, BRIDGE_KEYS) or any(
-            np.iscomplexobj(p[k]) and np.ndim(p[k]) for k in BRIDGE_KEYS) else 1
+        keys = self.basis_parameters
+        nbb = nb if self._varies(p, keys) or any(
+            np.iscomplexobj(p[k]) and np.ndim(p[k]) for k in keys) else 1
         args = self._bridge_args(p, nbb)
-        U = decoupled.unit_load_responses(self.beam, *args, offsets, self.speed, self.x,
+        B = decoupled.unit_load_responses(self.beam, *args, offsets, self.speed, self.x,
                                           self.time)  # (nbb, n_ax, nt)
-        W = sum(np.asarray(a.P)[..., None] * U[:, i] if np.ndim(a.P) else a.P * U[:, i]
-                for i, a in enumerate(axles))
         if self.road is not None:
             R = decoupled.rough_unit_responses(self.beam, *args, offsets, self.speed, self.x,
                                                self.time, self.road)  # (nbb, n_ax, 2, nt)
-            for i, a in enumerate(axles):
-                W = W + _col(a.k_t) * R[:, i, 0] + _col(a.c_t) * R[:, i, 1]
-        return np.broadcast_to(W, (nb, self.time.size))
+            B = np.concatenate([B, R[:, :, 0], R[:, :, 1]], axis=1)
+        return B
 
     def contact_forces(self, theta: Mapping | None = None) -> np.ndarray:
         """Force each axle exerts on the deck (N, downward), ``(batch, n_axles, nt)``.

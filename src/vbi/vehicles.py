@@ -40,6 +40,8 @@ class Vehicle:
     parameters: tuple[str, ...] = ()
     dof_names: tuple[str, ...] = ()
     contacts: tuple[str, ...] = ("axles",)
+    #: parameters that set the axle positions (not the loads): they change the unit responses
+    geometry: tuple[str, ...] = ()
 
     @property
     def n_dof(self) -> int:
@@ -146,6 +148,7 @@ class HalfCar(Vehicle):
                   "c_s1", "c_s2", "c_t1", "c_t2", "a1", "a2", "S")
     dof_names = ("y_v", "theta_v", "y_1", "y_2")
     contacts = ("axles", "single_point")
+    geometry = ("S",)
 
     def axles(self, p, contact="axles"):
         g = G_ACC

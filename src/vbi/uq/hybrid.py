@@ -1,0 +1,308 @@
+"""Hybrid random-interval methods (thesis Chapter 4, Section 5.2): RIMM/RIPM, optimised bounds,
+and the hybrid simulation method (HSM).
+
+Random parameters ``x_i ~ N(mu_i, sigma_i^2)`` (independent) and interval parameters
+``y_j in [y_j^c - dy_j, y_j^c + dy_j]``.
+
+RIMM / RIPM (Eqs 4.2-4.4, 4.19-4.38, 5.48), first order in the random variables with the mixed
+second-order terms of Eq 4.2, written in the interval increments ``delta_j in [-dy_j, dy_j]``:
+
+    mu(delta)      = W + sum_j (dW/dy_j) delta_j                                   (Eq 4.3)
+    sigma^2(delta) = sum_i sigma_i^2 (dW/dx_i + sum_j d2W/(dx_i dy_j) delta_j)^2   (Eq 4.4)
+
+The mean is linear in ``delta``: its bounds are ``W -+ sum_j |dW/dy_j| dy_j`` (Eqs 4.35-4.36 with
+the absolute values taken per parameter). The variance is a convex quadratic in ``delta``:
+
+* ``bounds='exact'`` (default): its maximum over the box is at a vertex (convexity), found by
+  enumerating the ``2^m`` vertices; its minimum is the box-constrained least-squares problem
+  ``min ||A delta + b||^2``, solved exactly by enumerating the ``3^m`` KKT faces (each variable
+  at its lower bound, upper bound, or free) per time step;
+* ``bounds='interval'``: interval arithmetic term by term (Eqs 4.37-4.38 with the absolute
+  values): ``(|c_i| -+ r_i)^2`` with ``r_i = sum_j |d2W/dx_i dy_j| dy_j``; conservative (wider)
+  because each term takes its own worst case.
+
+Optimised bounds (beyond the thesis, its Section 4.6 future work): the extremes over the
+interval box of the mean and std of the response *at each interval point* (inner moments by
+first- or second-order perturbation, or inner Monte Carlo), found by vertex enumeration (exact
+when the moments are monotone in each interval variable) or by LHNPSO.
+
+HSM (Section 4.5): outer samples of the interval variables (the ``2^m`` vertices first, then
+uniform interior points) x inner Monte Carlo of the random ones; the bounds are the min/max of
+the outer samples' inner mean and std. The inner samples are the same for every outer sample
+(common random numbers), and for a model that is linear in load coefficients depending only
+on the interval variables (the decoupled solver with vehicle masses interval and bridge
+parameters random) the nested simulation is evaluated by superposition: with the inner basis
+``B_k`` (unit responses of inner sample ``k``) and outer coefficients ``c``,
+``W_ok = c_o . B_k`` so the inner sample mean and variance of outer sample ``o`` are exactly
+``c_o . mean_k(B_k)`` and ``c_o^T cov_k(B_k) c_o``: the same numbers a brute-force double loop
+gives (``fast=False`` runs that loop; the tests compare them), at O((n_outer + n_inner) nt)
+cost. Shards split the outer samples; merging is a min/max, hence exact.
+"""
+
+from __future__ import annotations
+
+import itertools
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from vbi.uq.moments import StreamingMoments
+from vbi.uq.sampling import standard_normal
+
+
+@dataclass
+class HybridResult:
+    mean_lower: np.ndarray
+    mean_upper: np.ndarray
+    std_lower: np.ndarray
+    std_upper: np.ndarray
+    info: dict = field(default_factory=dict)
+
+
+def _signs(m: int) -> np.ndarray:
+    return np.array(list(itertools.product((-1.0, 1.0), repeat=m)))
+
+
+def perturbation_terms(model, random_std: Mapping[str, float], dy: Mapping[str, float],
+                       at: Mapping | None = None):
+    """``W``, ``dW/dx`` (k_r, nt), ``dW/dy`` (k_i, nt), ``d2W/dx dy`` (k_r, k_i, nt) at ``at``."""
+    rn, yn = list(random_std), list(dy)
+    names = rn + yn
+    W = model.response(at)[0].real
+    J = model.jacobian(names, at)[0]
+    H = model.hessian(names, at)[0]
+    kr = len(rn)
+    return W, J[:kr], J[kr:], H[:kr, kr:]
+
+
+def _min_box_lsq(A, b, lo, hi):
+    """min ||A d + b||^2 over lo <= d <= hi, for A (nt, n, m), b (nt, n); exact by KKT face
+    enumeration (every variable at a bound or free), vectorised over the leading axis."""
+    nt, n, m = A.shape
+    best = np.full(nt, np.inf)
+    for state in itertools.product((0, 1, 2), repeat=m):  # 0 free, 1 lower, 2 upper
+        state = np.array(state)
+        d = np.zeros((nt, m))
+        fixed = state > 0
+        d[:, state == 1] = lo[state == 1]
+        d[:, state == 2] = hi[state == 2]
+        free = ~fixed
+        if free.any():
+            Af = A[:, :, free]
+            rhs = -(b + np.einsum("tnm,tm->tn", A[:, :, fixed], d[:, fixed]))
+            sol = np.linalg.lstsq(Af[0], rhs[0], rcond=None)[0] if nt == 1 else None
+            if sol is None:
+                G = np.einsum("tnf,tng->tfg", Af, Af)
+                r = np.einsum("tnf,tn->tf", Af, rhs)
+                G = G + 1e-300 * np.eye(G.shape[-1])
+                try:
+                    sol = np.linalg.solve(G, r[..., None])[..., 0]
+                except np.linalg.LinAlgError:
+                    sol = np.einsum("tfg,tg->tf", np.linalg.pinv(G), r)
+            d[:, free] = sol
+            ok = np.all((d[:, free] >= lo[free] - 1e-12 * (1 + abs(lo[free])))
+                        & (d[:, free] <= hi[free] + 1e-12 * (1 + abs(hi[free]))), axis=1)
+        else:
+            ok = np.ones(nt, bool)
+        val = np.sum((np.einsum("tnm,tm->tn", A, d) + b) ** 2, axis=1)
+        best = np.where(ok & (val < best), val, best)
+    return best
+
+
+def rimm(model, random_std: Mapping[str, float], dy: Mapping[str, float], *,
+         bounds: str = "exact", at: Mapping | None = None) -> HybridResult:
+    """RIMM (analytic model) / RIPM (FE model) bounds of the mean and std; module docstring."""
+    if bounds not in ("exact", "interval"):
+        raise ValueError(f"bounds must be 'exact' or 'interval', got {bounds!r}")
+    W, gx, gy, Hxy = perturbation_terms(model, random_std, dy, at)
+    sig = np.array([float(random_std[k]) for k in random_std])
+    d = np.array([float(dy[k]) for k in dy])
+    mw = np.sum(np.abs(gy) * d[:, None], axis=0)
+    info = {"midpoint_mean": W, "bounds": bounds}
+    if bounds == "interval":
+        c = np.abs(gx)  # (kr, nt)
+        r = np.sum(np.abs(Hxy) * d[None, :, None], axis=1)
+        vlo = np.sum(sig[:, None] ** 2 * np.maximum(c - r, 0.0) ** 2, axis=0)
+        vhi = np.sum(sig[:, None] ** 2 * (c + r) ** 2, axis=0)
+    else:
+        # sigma^2(delta) = || A delta + b ||^2, A_ij = sigma_i H_ij, b_i = sigma_i g_i
+        A = (sig[:, None, None] * Hxy).transpose(2, 0, 1)  # (nt, kr, ki)
+        b = (sig[:, None] * gx).T  # (nt, kr)
+        V = _signs(d.size) * d  # (2^m, ki)
+        vals = np.sum((np.einsum("tij,vj->vti", A, V) + b) ** 2, axis=2)  # (2^m, nt)
+        vhi = vals.max(0)
+        vlo = _min_box_lsq(A, b, -d, d)
+    return HybridResult(W - mw, W + mw, np.sqrt(vlo), np.sqrt(vhi), info)
+
+
+def interval_points(model, dy: Mapping[str, float], n: int, seed: int,
+                    include_vertices: bool = True) -> dict[str, np.ndarray]:
+    """Outer samples: the ``2^m`` vertices (if asked) followed by uniform interior points,
+    ``n`` in all (at least the vertices)."""
+    names = list(dy)
+    m = len(names)
+    d = np.array([dy[k] for k in names])
+    parts = []
+    if include_vertices:
+        parts.append(_signs(m))
+    n_int = max(n - (2**m if include_vertices else 0), 0)
+    rng = np.random.default_rng([int(seed), 5])
+    parts.append(rng.uniform(-1.0, 1.0, size=(n_int, m)))
+    u = np.concatenate(parts)[: max(n, 2**m if include_vertices else 0)]
+    return {k: model.nominal[k] + u[:, j] * d[j] for j, k in enumerate(names)}
+
+
+def inner_moments(model, random_std: Mapping[str, float], y: Mapping[str, np.ndarray],
+                  order: int = 1):
+    """Perturbation mean/std of the random response at each interval point ``y`` (batch):
+    ``(n_y, nt)`` each. First order: ``W(y)`` and ``sum_i sigma_i^2 (dW/dx_i(y))^2``."""
+    names = list(random_std)
+    sig = np.array([float(random_std[k]) for k in names])[None, :, None]
+    W = model.response(y).real
+    J = model.jacobian(names, y)
+    var = np.sum((J * sig) ** 2, axis=1)
+    if order == 2:
+        H = model.hessian(names, y)
+        s2 = sig[0, :, 0] ** 2
+        W = W + 0.5 * np.einsum("yiit,i->yt", H, s2)
+        var = var + 0.5 * np.einsum("yijt,i,j->yt", H**2, s2, s2)
+    return W, np.sqrt(var)
+
+
+def optimised_bounds(model, random_std: Mapping[str, float], dy: Mapping[str, float], *,
+                     optimiser: str = "vertex", order: int = 1, times=None,
+                     n_particles: int = 50, n_iter: int = 200, seed: int = 0) -> HybridResult:
+    """Extremes over the interval box of the inner (perturbation) mean and std.
+
+    ``optimiser='vertex'``: the ``2^m`` vertices (exact when the inner moments are monotone in
+    each interval variable; ``info['monotone']`` reports it per time step from the signs of
+    finite differences along the box edges). ``optimiser='lhnpso'``: one swarm per time in
+    ``times`` and per bound (mean/std, lower/upper), results at those times only.
+    """
+    names = list(dy)
+    if optimiser == "vertex":
+        V = {k: model.nominal[k] + _signs(len(names))[:, j] * dy[k] for j, k in enumerate(names)}
+        mu, sd = inner_moments(model, random_std, V, order)
+        # monotone along every edge of the box <=> extremes at vertices (sufficient check)
+        s = _signs(len(names))
+        mono = np.ones(mu.shape[1], bool)
+        for j in range(len(names)):
+            lo_idx = np.where(s[:, j] < 0)[0]
+            hi_idx = [int(np.where(np.all(s == np.where(np.arange(len(names)) == j, 1.0,
+                                                         s[i]), axis=1))[0][0]) for i in lo_idx]
+            for q in (mu, sd):
+                dq = q[hi_idx] - q[lo_idx]
+                mono &= np.all(dq >= 0, axis=0) | np.all(dq <= 0, axis=0)
+        return HybridResult(mu.min(0), mu.max(0), sd.min(0), sd.max(0),
+                            {"optimiser": "vertex", "monotone_edges": mono})
+    if optimiser != "lhnpso":
+        raise ValueError(f"optimiser must be 'vertex' or 'lhnpso', got {optimiser!r}")
+    from vbi.uq.pso import maximize, minimize
+
+    idx = np.searchsorted(model.time, np.asarray(times, float) - 1e-9)
+    lo = np.array([model.nominal[k] - dy[k] for k in names])
+    hi = np.array([model.nominal[k] + dy[k] for k in names])
+    out = {}
+    for q_i, q in enumerate(("mean", "std")):
+        def f(X, q_i=q_i):
+            ns, npart, _ = X.shape
+            y = {k: X[..., j].ravel() for j, k in enumerate(names)}
+            mom = inner_moments(model, random_std, y, order)[q_i].reshape(ns, npart, -1)
+            return mom[np.arange(ns), :, idx]
+        kw = dict(n_particles=n_particles, n_iter=n_iter, n_swarms=idx.size, seed=seed)
+        out[q] = (minimize(f, lo, hi, **kw), maximize(f, lo, hi, **kw))
+    return HybridResult(out["mean"][0].f, out["mean"][1].f, out["std"][0].f, out["std"][1].f,
+                        {"optimiser": "lhnpso", "times": model.time[idx],
+                         "history": {q: (r[0].history, r[1].history) for q, r in out.items()}})
+
+
+@dataclass
+class HSMResult(HybridResult):
+    outer_mean: np.ndarray | None = None  # (n_outer, nt) inner mean of each outer sample
+    outer_std: np.ndarray | None = None
+
+
+def _linear_split(model, random_std, dy) -> bool:
+    """True if the model is linear in load coefficients that depend only on the interval
+    variables, with a basis that depends only on the random ones (superposition applies)."""
+    if getattr(model, "solver", None) != "decoupled" or not hasattr(model, "load_basis"):
+        return False
+    basis = set(model.basis_parameters)
+    return set(random_std) <= basis and not (set(dy) & basis)
+
+
+def hsm(model, random_std: Mapping[str, float], dy: Mapping[str, float], *,
+        n_outer: int = 10_000, n_inner: int = 10_000, seed: int = 0,
+        shard: tuple[int, int] = (0, 1), batch_size: int = 1000, fast: bool | None = None,
+        keep_outer: bool = False, progress: bool = False) -> HSMResult:
+    """Hybrid simulation: outer interval samples x inner Monte Carlo (module docstring).
+
+    ``shard=(i, n)`` computes the i-th of n contiguous slices of the outer samples; the inner
+    samples are the same in every shard, so merging shards (:func:`merge_hsm`) is exact.
+    ``fast=None`` uses superposition when it applies (:func:`_linear_split`), else the
+    brute-force double loop.
+    """
+    names_r = list(random_std)
+    y_all = interval_points(model, dy, n_outer, seed)
+    n_all = next(iter(y_all.values())).size
+    i, n_sh = shard
+    lo_o, hi_o = (n_all * i) // n_sh, (n_all * (i + 1)) // n_sh
+    y = {k: v[lo_o:hi_o] for k, v in y_all.items()}
+    no = hi_o - lo_o
+    z = standard_normal(n_inner, len(names_r), seed)
+    xs = {k: model.nominal[k] + random_std[k] * z[:, j] for j, k in enumerate(names_r)}
+    use_fast = _linear_split(model, random_std, dy) if fast is None else fast
+    bar = None
+    if progress:
+        from tqdm.auto import tqdm
+
+        bar = tqdm(total=n_inner if use_fast else n_inner * no, desc="HSM", leave=False)
+    if use_fast:
+        C = model.load_coefficients(y)  # (no, n_c)
+        B0 = model.load_basis()[0]  # (n_c, nt): shift (nominal basis)
+        n_c, nt = B0.shape
+        s1 = np.zeros((n_c, nt))
+        s2 = np.zeros((n_c, n_c, nt))
+        for k0 in range(0, n_inner, batch_size):
+            Bk = model.load_basis({k: v[k0:k0 + batch_size] for k, v in xs.items()}) - B0
+            Bk = np.broadcast_to(Bk, (min(batch_size, n_inner - k0),) + Bk.shape[1:])
+            s1 += Bk.sum(0)
+            s2 += np.einsum("bct,bdt->cdt", Bk, Bk)
+            if bar is not None:
+                bar.update(Bk.shape[0])
+        mB = s1 / n_inner
+        cov = (s2 - n_inner * mB[:, None] * mB[None]) / (n_inner - 1)
+        mean = C @ (B0 + mB)  # (no, nt)
+        var = np.einsum("oc,cdt,od->ot", C, cov, C)
+        std = np.sqrt(np.maximum(var, 0.0))
+    else:
+        mean = np.zeros((no, model.time.size))
+        std = np.zeros_like(mean)
+        for o in range(no):
+            acc = StreamingMoments(model.response({k: v[o] for k, v in y.items()})[0].real)
+            for k0 in range(0, n_inner, batch_size):
+                th = {k: v[k0:k0 + batch_size] for k, v in xs.items()}
+                th.update({k: v[o] for k, v in y.items()})
+                acc.update(model.response(th).real)
+                if bar is not None:
+                    bar.update(min(batch_size, n_inner - k0))
+            mean[o], std[o] = acc.mean, acc.std
+    if bar is not None:
+        bar.close()
+    info = {"n_outer": n_all, "n_inner": n_inner, "shard": shard, "outer_range": (lo_o, hi_o),
+            "superposition": bool(use_fast)}
+    return HSMResult(mean.min(0), mean.max(0), std.min(0), std.max(0), info,
+                     mean if keep_outer else None, std if keep_outer else None)
+
+
+def merge_hsm(parts) -> HSMResult:
+    """Merge HSM shards: elementwise min of the lower and max of the upper bounds (exact)."""
+    parts = list(parts)
+    ml = np.min([p.mean_lower for p in parts], axis=0)
+    mu = np.max([p.mean_upper for p in parts], axis=0)
+    sl = np.min([p.std_lower for p in parts], axis=0)
+    su = np.max([p.std_upper for p in parts], axis=0)
+    info = dict(parts[0].info)
+    info["shards"] = len(parts)
+    return HSMResult(ml, mu, sl, su, info)
