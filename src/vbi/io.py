@@ -31,6 +31,8 @@ VARIABLES = {
     "std_lower": ("lower bound of the standard deviation of the deflection at x", "m"),
     "std_upper": ("upper bound of the standard deviation of the deflection at x", "m"),
     "contact_force": ("force of each axle on the deck, positive downward", "N"),
+    "history_lower": ("best lower bound after each optimiser iteration", "m"),
+    "history_upper": ("best upper bound after each optimiser iteration", "m"),
     "sensitivity": ("derivative of the deflection with respect to each random parameter",
                     "m per parameter unit"),
 }

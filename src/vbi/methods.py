@@ -13,11 +13,12 @@ import xarray as xr
 
 from vbi.io import make_dataset
 from vbi.model import build_model
-from vbi.uq import mcsm, rvfmm
+from vbi.uq import hybrid, interval, mcsm, rvfmm
 
 METHODS = ("deterministic", "mcsm", "rvfmm", "rvfmm2", "iam", "vertex", "lhnpso",
            "mcsm_interval", "rimm", "ripm", "hsm")
-IMPLEMENTED = ("deterministic", "mcsm", "rvfmm", "rvfmm2")
+IMPLEMENTED = ("deterministic", "mcsm", "rvfmm", "rvfmm2", "iam", "vertex", "lhnpso",
+               "mcsm_interval", "rimm", "hsm")
 
 
 def random_std(case: Mapping, model) -> dict[str, float]:
@@ -26,8 +27,18 @@ def random_std(case: Mapping, model) -> dict[str, float]:
     return {k: float(v["cov"]) * abs(model.nominal[k]) for k, v in spec.items()}
 
 
+def interval_halfwidths(case: Mapping, model) -> dict[str, float]:
+    """``{name: icr * |midpoint|}`` from the case's ``interval: {name: {icr}}``."""
+    spec = case.get("interval") or {}
+    return {k: float(v["icr"]) * abs(model.nominal[k]) for k, v in spec.items()}
+
+
+def _samples(case: Mapping, key: str, default: int) -> int:
+    return int((case.get("samples") or {}).get(key, default))
+
+
 def run_method(case: Mapping, method: str, *, case_id: str = "case", progress: bool = False,
-               solver: str | None = None) -> xr.Dataset:
+               solver: str | None = None, shard: tuple[int, int] = (0, 1)) -> xr.Dataset:
     """Run ``method`` on one validated case and return its Dataset (SPEC.md "Outputs").
 
     ``solver`` overrides the case's solver (the workflow uses it for the coupled-vs-decoupled
@@ -46,11 +57,37 @@ def run_method(case: Mapping, method: str, *, case_id: str = "case", progress: b
     attrs = {"solver": model.solver, "n_modes": model.beam.n_modes, "dt": model.dt,
              "speed": model.speed, "x": model.x}
     coords = None
+    t_interval = None  # interval methods may report at chosen times only
     if method == "deterministic":
         F = model.contact_forces()[0]
         data = {"deflection": model.response()[0],
                 "contact_force": (("axle", "time"), F)}
         coords = {"axle": np.arange(F.shape[0])}
+    elif method in ("iam", "vertex", "lhnpso", "mcsm_interval"):
+        dy = interval_halfwidths(case, model)
+        if not dy:
+            raise ValueError(f"interval: method {method!r} needs at least one interval parameter")
+        attrs["interval"] = ", ".join(f"{k}:icr={case['interval'][k]['icr']}" for k in dy)
+        data, coords, t_interval = _interval_method(case, model, method, dy, seed, attrs)
+    elif method in ("rimm", "hsm"):
+        sig = random_std(case, model)
+        dy = interval_halfwidths(case, model)
+        if not sig or not dy:
+            raise ValueError(f"random/interval: method {method!r} needs random and interval "
+                             "parameters")
+        attrs["random"] = ", ".join(f"{k}:cov={case['random'][k]['cov']}" for k in sig)
+        attrs["interval"] = ", ".join(f"{k}:icr={case['interval'][k]['icr']}" for k in dy)
+        if method == "rimm":
+            r = hybrid.rimm(model, sig, dy)
+            attrs["variance_bounds"] = "exact extremes of the first-order variance over the box"
+        else:
+            no, ni = _samples(case, "hsm_outer", 10_000), _samples(case, "hsm_inner", 10_000)
+            r = hybrid.hsm(model, sig, dy, n_outer=no, n_inner=ni, seed=seed, shard=shard,
+                           progress=progress)
+            attrs.update(samples_hsm_outer=no, samples_hsm_inner=ni, shard=f"{shard[0]}/{shard[1]}",
+                         superposition=int(r.info["superposition"]))
+        data = {"mean_lower": r.mean_lower, "mean_upper": r.mean_upper,
+                "std_lower": r.std_lower, "std_upper": r.std_upper}
     else:
         sig = random_std(case, model)
         if not sig:
@@ -68,5 +105,40 @@ def run_method(case: Mapping, method: str, *, case_id: str = "case", progress: b
                     "sensitivity": (("parameter", "time"), r.gradient)}
             coords = {"parameter": list(r.names)}
     attrs["wall_time_s"] = _time.perf_counter() - t0
-    return make_dataset(model.time, data, method=method, case=case_id, case_config=case,
+    t_out = model.time if t_interval is None else t_interval
+    return make_dataset(t_out, data, method=method, case=case_id, case_config=case,
                         seed=seed, extra_attrs=attrs, coords=coords)
+
+
+def _interval_method(case, model, method, dy, seed, attrs):
+    """Chapter 3 methods; returns ``(data, coords, time or None)``."""
+    coords, t_out = None, None
+    if method == "iam":
+        r = interval.iam(model, dy)
+        data = {"midpoint": r.midpoint, "lower": r.lower, "upper": r.upper}
+    elif method == "vertex":
+        r = interval.vertex(model, dy)
+        data = {"midpoint": r.midpoint, "lower": r.lower, "upper": r.upper}
+        attrs["monotone_fraction"] = float(np.mean(r.info["monotone"]))
+    elif method == "mcsm_interval":
+        n = _samples(case, "mc", 10_000)
+        r = interval.mcsm_interval(model, dy, n=n, seed=seed)
+        data = {"lower": r.lower, "upper": r.upper}
+        attrs["samples_mc"] = n
+    else:  # lhnpso: bounds at the evaluation times, plus the peak
+        npart, nit = _samples(case, "pso_particles", 50), _samples(case, "pso_iterations", 200)
+        times = case.get("times") or list(np.arange(1.0, float(model.time[-1]), 1.0))
+        r = interval.lhnpso_bounds(model, dy, times=times, n_particles=npart, n_iter=nit,
+                                   seed=seed)
+        pk = interval.lhnpso_bounds(model, dy, peak=True, n_particles=npart, n_iter=nit,
+                                    seed=seed)
+        idx = np.searchsorted(model.time, np.asarray(times, float) - 1e-9)
+        t_out = model.time[idx]
+        data = {"lower": r.lower, "upper": r.upper,
+                "history_lower": (("iteration", "time"), r.info["history_lower"]),
+                "history_upper": (("iteration", "time"), r.info["history_upper"])}
+        coords = {"iteration": np.arange(nit + 1)}
+        attrs.update(peak_lower=float(pk.lower[0]), peak_upper=float(pk.upper[0]),
+                     pso_particles=npart, pso_iterations=nit,
+                     n_evaluations=int(r.info["n_evaluations"] + pk.info["n_evaluations"]))
+    return data, coords, t_out
