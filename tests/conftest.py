@@ -1,0 +1,19 @@
+"""Shared fixtures: quick-sized cases built from the thesis's parameter tables."""
+
+import os
+
+import pytest
+
+os.environ.setdefault("MPLBACKEND", "Agg")
+
+HALF_CAR = dict(model="half_car", m1=1000.0, m2=1500.0, m_v=17800.0, I_v=1.5e5, k_s1=2.5e6,
+                k_s2=4.2e6, k_t1=5.2e6, k_t2=7.2e6, c_s1=9000.0, c_s2=9600.0, c_t1=920.0,
+                c_t2=960.0, a1=0.52, a2=0.48, S=4.27)
+BRIDGE_3 = dict(L=40.0, E=3.3e10, I=0.16, rho=7800.0, zeta=0.05, n_modes=5)
+
+
+@pytest.fixture
+def half_car_case():
+    """Table 3.2 / 4.1 half car on the Chapter 3-4 bridge (quick: 5 modes, dt = 0.02 s)."""
+    return dict(vehicle=dict(HALF_CAR), bridge=dict(BRIDGE_3), speed=10.0, x=20.0, dt=0.02,
+                seed=7)
