@@ -1,0 +1,1 @@
+../../src/vbi/data/config.schema.yaml
