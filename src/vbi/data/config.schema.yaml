@@ -171,6 +171,11 @@ $defs:
         enum: [mc, lhs, sobol]
         default: mc
       seed: {$ref: "#/$defs/seed"}
+      times:
+        type: array
+        minItems: 1
+        description: "evaluation times, s (tables, LHNPSO and optimised bounds at chosen times)"
+        items: {$ref: "#/$defs/nonnegative"}
       thesis:
         type: object
         description: "which thesis table / figure this case makes, e.g. {table: '2.4'}"
