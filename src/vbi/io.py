@@ -33,8 +33,15 @@ VARIABLES = {
     "contact_force": ("force of each axle on the deck, positive downward", "N"),
     "history_lower": ("best lower bound after each optimiser iteration", "m"),
     "history_upper": ("best upper bound after each optimiser iteration", "m"),
-    "sensitivity": ("derivative of the deflection with respect to each random parameter",
-                    "m per parameter unit"),
+    "std_contribution": ("first-order contribution of each random parameter to the std, "
+                         "sigma_i dW/dtheta_i (signed)", "m"),
+}
+
+#: long names and units of the non-time coordinates
+COORDINATES = {
+    "axle": ("axle index, 0 = front axle", "1"),
+    "parameter": ("random parameter (thesis symbol)", None),
+    "iteration": ("optimiser iteration (0 = initial swarm)", "1"),
 }
 
 
@@ -62,6 +69,10 @@ def make_dataset(time: np.ndarray, data: Mapping[str, object], *, method: str, c
                             standard_name="time")
     for k, v in (coords or {}).items():
         ds = ds.assign_coords({k: v})
+        long_name, units = COORDINATES[k]
+        ds[k].attrs["long_name"] = long_name
+        if units is not None:
+            ds[k].attrs["units"] = units
     for name, val in data.items():
         dims, arr = val if isinstance(val, tuple) else (("time",), val)
         long_name, units = VARIABLES[name]

@@ -101,8 +101,9 @@ def run_method(case: Mapping, method: str, *, case_id: str = "case", progress: b
             attrs.update(samples_mc=n, sampler=case.get("sampler", "mc"))
         else:
             r = rvfmm(model, sig, order=2 if method == "rvfmm2" else 1)
+            contrib = r.gradient * np.array([sig[k] for k in r.names])[:, None]
             data = {"mean": r.mean, "std": r.std,
-                    "sensitivity": (("parameter", "time"), r.gradient)}
+                    "std_contribution": (("parameter", "time"), contrib)}
             coords = {"parameter": list(r.names)}
     attrs["wall_time_s"] = _time.perf_counter() - t0
     t_out = model.time if t_interval is None else t_interval

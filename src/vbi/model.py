@@ -41,11 +41,24 @@ class Model:
     def __init__(self, vehicle: Vehicle, vehicle_params: Mapping[str, float],
                  bridge_params: Mapping[str, float], *, n_modes: int = 10, speed: float,
                  x: float, dt: float, solver: str = "decoupled", road: RoadProfile | None = None,
-                 contact: str = "axles", newmark: Mapping[str, float] | None = None):
+                 contact: str = "axles", newmark: Mapping[str, float] | None = None,
+                 n_elements: int | None = None, damping: str = "modal"):
         if solver not in ("decoupled", "coupled"):
             raise ValueError(f"solver: must be 'decoupled' or 'coupled', got {solver!r}")
         self.vehicle = vehicle
-        self.beam = ModalBeam(int(n_modes))
+        if n_elements is not None:
+            if solver != "coupled":
+                raise ValueError("bridge.n_elements: the finite-element beam needs "
+                                 "solver: coupled (the closed form is for sine modes)")
+            from vbi.fe import FEBasis
+
+            self.beam = FEBasis(int(n_modes), int(n_elements), damping=damping,
+                                nominal={k: float(bridge_params[k]) for k in BRIDGE_KEYS})
+        else:
+            if damping != "modal":
+                raise ValueError("bridge.damping: rayleigh needs the finite-element beam "
+                                 "(n_elements)")
+            self.beam = ModalBeam(int(n_modes))
         self.speed = float(speed)
         self.x = float(x)
         self.dt = float(dt)
@@ -226,8 +239,10 @@ def build_model(case: Mapping) -> Model:
     contact = veh.pop("contact", "axles")
     bridge = dict(case["bridge"])
     n_modes = int(bridge.pop("n_modes", 10))
+    n_elements = bridge.pop("n_elements", None)
+    damping = bridge.pop("damping", "modal")
     road = make_profile(case.get("road"), float(bridge["L"]), int(case.get("seed", 0)))
     return Model(vehicle, veh, bridge, n_modes=n_modes, speed=case["speed"],
                  x=case.get("x", bridge["L"] / 2), dt=case["dt"],
                  solver=case.get("solver", "decoupled"), road=road, contact=contact,
-                 newmark=case.get("newmark"))
+                 newmark=case.get("newmark"), n_elements=n_elements, damping=damping)

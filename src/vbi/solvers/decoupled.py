@@ -34,6 +34,13 @@ _BLOCK = 32  # time points per block in the blocked evaluation of exp(lambda t)
 _NODE_TOL = 1e-12
 
 
+def _active_modes(phi_x):
+    """Modes whose shape does not vanish at the response point. A mode with an exact node
+    there (an even mode at midspan) contributes nothing, unless a complex-step perturbation
+    of ``L`` moves the node (its imaginary part is then non-zero)."""
+    return np.any((np.abs(phi_x.real) > _NODE_TOL) | (phi_x.imag != 0), axis=0)
+
+
 def time_grid(L: float, v: float, dt: float, max_offset: float = 0.0) -> np.ndarray:
     """Time points ``k dt`` from the first axle entering to the last leaving the span."""
     if dt <= 0 or v <= 0:
@@ -51,6 +58,19 @@ def _as_batch(*arrays):
         raise ValueError(f"parameters must be scalars or 1-D sample arrays, got shape {shape}")
     dtype = np.result_type(*arrs, float)
     return [np.broadcast_to(a, shape).astype(dtype, copy=False) for a in arrs], shape[0], dtype
+
+
+def _undamped_on_span(F, w, Om, tau):
+    """Undamped response to ``F sin(Om tau)`` from rest, ``F (sin Om tau - (Om/w) sin w tau)
+    / (w^2 - Om^2)``, and its rate, written without the removable singularity at ``Om = w``:
+    ``q = F [-tau cos((w+Om) tau/2) sinc((w-Om) tau/2) / (w+Om) + sin(w tau) / (w (w+Om))]``
+    (``sinc z = sin z / z``), which tends to ``F (sin w tau - w tau cos w tau) / (2 w^2)``."""
+    h = 0.5 * (w - Om) * tau
+    sc = np.sinc(h / np.pi)  # numpy's sinc is sin(pi z)/(pi z)
+    s = w + Om
+    q = F * (-tau * np.cos(0.5 * s * tau) * sc / s + np.sin(w * tau) / (w * s))
+    qd = F * Om * tau * np.sin(0.5 * s * tau) * sc / s
+    return q, qd
 
 
 def _powers(base, first, n):
@@ -102,7 +122,7 @@ def unit_load_responses(beam: ModalBeam, L, E, I, rho, zeta, offsets, v: float, 
     nt = t.size
     w = beam.omega(L, E, I, rho)  # (nb, nm)
     phi_x = np.sin(beam.j * np.pi * x / L[:, None])  # (nb, nm) mode shapes at x
-    keep = np.abs(np.real(phi_x[0])) > _NODE_TOL
+    keep = _active_modes(phi_x)
     w, phi_x = w[:, keep], phi_x[:, keep]
     jj = beam.j[keep]
     F = (2.0 / (rho * L))[:, None]  # modal force per unit load, (nb, 1)
@@ -116,11 +136,14 @@ def unit_load_responses(beam: ModalBeam, L, E, I, rho, zeta, offsets, v: float, 
     C2 = (zw * C1 - A * Om) / wd
     T = L / v  # time on the span, (nb,)
     Te = T[:, None]
-    # exit state (real form, valid for complex-step input)
-    e, c, sn = np.exp(-zw * Te), np.cos(wd * Te), np.sin(wd * Te)
-    q_e = A * np.sin(Om * Te) + B * np.cos(Om * Te) + e * (C1 * c + C2 * sn)
-    qd_e = (A * Om * np.cos(Om * Te) - B * Om * np.sin(Om * Te)
-            + e * ((-zw * C1 + wd * C2) * c + (-zw * C2 - wd * C1) * sn))
+    undamped = not cplx and not np.any(zeta)
+    if undamped:  # resonance-safe form (D = 0 when Om = w, and cancellation near it)
+        q_e, qd_e = _undamped_on_span(F, w, Om, Te)
+    else:  # exit state (real form, valid for complex-step input)
+        e, c, sn = np.exp(-zw * Te), np.cos(wd * Te), np.sin(wd * Te)
+        q_e = A * np.sin(Om * Te) + B * np.cos(Om * Te) + e * (C1 * c + C2 * sn)
+        qd_e = (A * Om * np.cos(Om * Te) - B * Om * np.sin(Om * Te)
+                + e * ((-zw * C1 + wd * C2) * c + (-zw * C2 - wd * C1) * sn))
     # free vibration after the exit, s = tau - T: e^{-zw s}(D1 cos wd s + D2 sin wd s)
     D1 = q_e
     D2 = (qd_e + zw * q_e) / wd
@@ -136,6 +159,13 @@ def unit_load_responses(beam: ModalBeam, L, E, I, rho, zeta, offsets, v: float, 
         k_out = int(np.searchsorted(t, ta + Tr + 1e-12))  # first index after the exit
         # forced (particular) part on the span: sum_j phi_j (A_j sin + B_j cos)(Om_j tau)
         tau = t[k_in:k_out] - ta
+        if undamped:
+            q, _ = _undamped_on_span(F[..., None], w[..., None], Om[..., None], tau)
+            out[:, a, k_in:k_out] += np.einsum("bj,bjt->bt", phi_x, q)
+            if k_out < nt:  # free vibration after the exit
+                out[:, a, k_out:] += _modal_sum_exp_real((D1 - 1j * D2) * phi_x, lam,
+                                                         t[k_out] - ta - Tr, dt, nt - k_out)
+            continue
         if not cplx and np.all(Om == Om[:1]):  # one set of load frequencies for the batch
             arg = Om[0][:, None] * tau  # (nm, n_on)
             coef = np.concatenate([A * phi_x, B * phi_x], axis=1)  # (nb, 2 nm)
@@ -214,7 +244,7 @@ def rough_unit_responses(beam: ModalBeam, L, E, I, rho, zeta, offsets, v: float,
     dt = t[1] - t[0]
     w = beam.omega(L, E, I, rho)
     phi_x = np.sin(beam.j * np.pi * x / L[:, None])
-    keep = np.abs(np.real(phi_x[0])) > _NODE_TOL
+    keep = _active_modes(phi_x)
     w, phi_x = w[:, keep], phi_x[:, keep]
     jj = beam.j[keep]
     F = (2.0 / (rho * L))[:, None, None]
@@ -226,7 +256,8 @@ def rough_unit_responses(beam: ModalBeam, L, E, I, rho, zeta, offsets, v: float,
         xc = np.clip(xa, 0.0, Lr)
         r = np.where(on, road.elevation(xc), 0.0)
         rd = np.where(on, v * road.slope(xc), 0.0)
-        shp = np.where(on, np.sin(jj[:, None] * np.pi * xc / Lr), 0.0)  # (nm, nt)
+        # load's mode shapes (nb, nm, nt), with the complex L of a complex-step perturbation
+        shp = np.where(on, np.sin(jj[:, None] * np.pi * xc / L[:, None, None]), 0.0)
         for c, force in enumerate((r, rd)):
             g = F * (shp * force)  # (nb, nm, nt)
             q = foh_modal_response(w, zeta[:, None], g, dt)

@@ -23,8 +23,8 @@ class StreamingMoments:
         d2 = d * d
         self.s[0] += d.sum(0)
         self.s[1] += d2.sum(0)
-        self.s[2] += (d2 * d).sum(0)
-        self.s[3] += (d2 * d2).sum(0)
+        self.s[2] += np.einsum("i...,i...->...", d2, d)  # no temporaries for the powers
+        self.s[3] += np.einsum("i...,i...->...", d2, d2)
         self.n += d.shape[0]
 
     def merge(self, other: StreamingMoments) -> StreamingMoments:

@@ -4,10 +4,16 @@ For independent Gaussian parameters ``theta_i ~ N(mu_i, sigma_i^2)`` and a respo
 ``W(theta)`` expanded about the mean:
 
 * first order (the thesis): ``E[W] = W(mu)``, ``Var[W] = sum_i (dW/dtheta_i)^2 sigma_i^2``;
-* second order (the thesis's "accuracy can be improved" extension): with the Hessian
-  ``H``, ``E[W] = W(mu) + 1/2 sum_i H_ii sigma_i^2`` and
-  ``Var[W] = sum_i g_i^2 sigma_i^2 + 1/2 sum_ij H_ij^2 sigma_i^2 sigma_j^2``, exact for a
-  quadratic response of Gaussian inputs.
+* second order (the thesis's "accuracy can be improved" extension): the exact mean and
+  variance of the *second-order Taylor polynomial* of ``W`` with Gaussian inputs,
+  ``E[W] = W(mu) + 1/2 sum_i H_ii sigma_i^2`` and
+  ``Var[W] = sum_i g_i^2 sigma_i^2 + 1/2 sum_ij H_ij^2 sigma_i^2 sigma_j^2``.
+  This improves the mean by two orders (error O(cov^4) instead of O(cov^2)); the variance
+  gains no order, because the term ``sum_ij g_i T_ijj sigma_i^2 sigma_j^2`` of the third
+  derivatives ``T`` is as large as the ``H^2`` term (tests/test_uq.py measures both rates).
+  Adding it makes the variance O(cov^5) accurate but not positive definite at COV 0.05 for
+  the oscillatory late-time response, so it is left out: a positive quadratic-surrogate
+  variance is the better-behaved estimate.
 
 The thesis writes the sensitivities out by hand (Eqs 2.36, 2.40-2.45, with the typos listed in
 ERRATA.md); here they come from the model (exact complex step or DDM), which removes that
