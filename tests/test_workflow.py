@@ -1,0 +1,239 @@
+"""The Snakemake workflow end to end, on config/quick.yaml (SPEC.md: outputs, caching, bad input).
+
+Every run uses ``python -m snakemake --snakefile <repo>/Snakefile --directory <tmp>
+--configfile <tmp>/cfg.yaml`` so nothing is written into the repository.
+"""
+
+import csv
+import os
+import re
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+import xarray as xr
+import yaml
+
+REPO = Path(__file__).resolve().parents[1]
+QUICK = REPO / "config" / "quick.yaml"
+CH2 = "results/chapter2"
+
+VARIABLES = {
+    "deterministic": {"deflection", "contact_force"},
+    "deterministic_coupled": {"deflection", "contact_force"},
+    "deterministic_decoupled": {"deflection", "contact_force"},
+    "rvfmm": {"mean", "std"},
+    "rvfmm2": {"mean", "std"},
+    "mcsm": {"mean", "std", "mean_se", "std_se"},
+}
+FIGURES = [f"fig_2_{n}" for n in range(3, 19)]
+TABLES = [f"table_2_{n}" for n in range(4, 11)]
+TABLE_COLUMNS = {"quantity", "time_s", "rvfmm", "rvfmm2", "mcsm", "mcsm_se",
+                 "rvfmm_vs_mcsm_pct", "thesis_rvfmm", "thesis_mcsm", "rvfmm_vs_thesis_pct",
+                 "mcsm_vs_thesis_pct", "vbi_version", "config_sha256", "seed"}
+COMPARISON_COLUMNS = {"case", "decoupled_max_m", "decoupled_t_max_s", "coupled_max_m",
+                      "coupled_t_max_s", "max_rel_diff_pct"}
+
+
+def snakemake(workdir: Path, *args, configfile: str = "cfg.yaml", timeout: float = 600):
+    """Run Snakemake on the repo's Snakefile in ``workdir``; return the CompletedProcess."""
+    cmd = [sys.executable, "-m", "snakemake", "--snakefile", str(REPO / "Snakefile"),
+           "--directory", str(workdir), "--configfile", str(workdir / configfile), *args]
+    env = dict(os.environ, MPLBACKEND="Agg")
+    return subprocess.run(cmd, cwd=workdir, capture_output=True, text=True, timeout=timeout,
+                          env=env)
+
+
+def write_config(path: Path, edit=None) -> dict:
+    cfg = yaml.safe_load(QUICK.read_text())
+    if edit:
+        edit(cfg)
+    path.write_text(yaml.safe_dump(cfg, sort_keys=False))
+    return cfg
+
+
+def planned_jobs(output: str) -> list[tuple[str, str]]:
+    """``[(rule, wildcards)]`` of the jobs a dry run prints (``rule x:`` / ``localrule x:``)."""
+    jobs = []
+    for block in re.split(r"\n(?=(?:local)?rule \w+:)", "\n" + output):
+        m = re.match(r"(?:local)?rule (\w+):", block)
+        if m:
+            w = re.search(r"^\s+wildcards: (.*)$", block, re.M)
+            jobs.append((m.group(1), w.group(1).strip() if w else ""))
+    return jobs
+
+
+@pytest.fixture(scope="module")
+def quick_run(tmp_path_factory):
+    """One full ``chapter2`` run on the quick config, shared by the tests below."""
+    work = tmp_path_factory.mktemp("quick")
+    cfg = write_config(work / "cfg.yaml")
+    r = snakemake(work, "-j2", "chapter2")
+    assert r.returncode == 0, r.stderr[-4000:]
+    return work, cfg
+
+
+@pytest.mark.slow
+def test_chapter2_end_to_end(quick_run):
+    work, cfg = quick_run
+    cases = cfg["chapters"]["chapter2"]["cases"]
+    for case_id, case in cases.items():
+        names = list(case["methods"]) + ["deterministic_coupled"]
+        for name in names:
+            path = work / CH2 / case_id / f"{name}.nc"
+            assert path.is_file(), path
+            with xr.open_dataset(path, engine="netcdf4") as ds:
+                assert VARIABLES[name] <= set(ds.data_vars), (path, list(ds.data_vars))
+                assert ds["time"].attrs["units"] == "s"
+                for v in ds.data_vars.values():
+                    assert v.attrs.get("units") and v.attrs.get("long_name"), (path, v.name)
+                    assert np.all(np.isfinite(v.values)), (path, v.name)
+                for v in VARIABLES[name] - {"contact_force"}:
+                    assert ds[v].attrs["units"] == "m", (path, v)
+                if "contact_force" in ds:
+                    assert ds["contact_force"].attrs["units"] == "N"
+                for a in ("vbi_version", "method", "case", "config_sha256", "seed",
+                          "Conventions", "wall_time_s"):
+                    assert a in ds.attrs, (path, a)
+                assert ds.attrs["case"] == case_id
+                if name == "mcsm":
+                    assert int(ds.attrs["samples_mc"]) == case["samples"]["mc"]
+                    assert float(ds["std"].max()) > 0
+    for fig in FIGURES:
+        png = work / CH2 / "figures" / f"{fig}.png"
+        pdf = work / CH2 / "figures" / f"{fig}.pdf"
+        assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and png.stat().st_size > 10_000
+        assert pdf.read_bytes()[:5] == b"%PDF-"
+        assert b"CreationDate" not in pdf.read_bytes()
+    for table in TABLES:
+        rows = list(csv.DictReader(open(work / CH2 / "tables" / f"{table}.csv")))
+        assert TABLE_COLUMNS <= set(rows[0]), table
+        assert [r["quantity"] for r in rows] == ["std"] * 4 + ["wall_time"]
+        assert [float(r["time_s"]) for r in rows[:4]] == [1.6, 2.8, 3.6, 4.4]
+        assert all(float(r["thesis_rvfmm"]) > 0 and float(r["rvfmm"]) > 0 for r in rows[:4])
+        md = (work / CH2 / "tables" / f"{table}.md").read_text()
+        assert "| RVFMM (thesis)" in md and rows[0]["config_sha256"] in md
+    rows = list(csv.DictReader(open(work / CH2 / "tables" / "coupled_vs_decoupled.csv")))
+    assert COMPARISON_COLUMNS <= set(rows[0])
+    assert {r["case"] for r in rows} == set(cases)
+    assert (work / CH2 / "ERRATA.md").read_text().startswith("# Chapter 2")
+    assert (work / "results" / "benchmarks" / "chapter2" / "table2_6.tsv").is_file()
+
+
+@pytest.mark.slow
+def test_chapter2_tables_pick_the_right_cases(quick_run):
+    """First-order std is linear in the mass and in the COV: the tables must show it."""
+    work, _ = quick_run
+
+    def rvfmm(table):
+        rows = csv.DictReader(open(work / CH2 / "tables" / f"{table}.csv"))
+        return np.array([float(r["rvfmm"]) for r in rows if r["quantity"] == "std"])
+
+    # W = (m_s + m_u) g U(t): std(m_s) / std(m_u) = m_s / m_u = 1600 / 160
+    np.testing.assert_allclose(rvfmm("table_2_5") / rvfmm("table_2_4"), 10.0, rtol=1e-9)
+    np.testing.assert_allclose(rvfmm("table_2_10") / rvfmm("table_2_9"), 2.0, rtol=1e-9)
+    np.testing.assert_allclose(rvfmm("table_2_6"), rvfmm("table_2_8"), rtol=1e-9)  # EI only
+
+
+@pytest.mark.slow
+def test_chapter2_caching(quick_run, tmp_path):
+    work, _ = quick_run
+    r = snakemake(work, "-n", "chapter2")
+    assert r.returncode == 0, r.stderr[-2000:]
+    assert "Nothing to be done" in r.stdout + r.stderr, planned_jobs(r.stdout + r.stderr)
+
+    def edit(cfg):
+        cfg["chapters"]["chapter2"]["cases"]["table2_6"]["bridge"]["E"] = 3.3e10
+
+    write_config(work / "cfg_edited.yaml", edit)
+    r = snakemake(work, "-n", "chapter2", configfile="cfg_edited.yaml")
+    assert r.returncode == 0, r.stderr[-2000:]
+    jobs = planned_jobs(r.stdout + r.stderr)
+    assert sorted(jobs) == sorted([
+        ("solve_chapter2_table2_6", ""),
+        ("chapter2_table", "table=table_2_6"),
+        ("chapter2_figure", "figure=fig_2_12"),
+        ("chapter2_coupled_vs_decoupled", ""),
+        ("chapter2_errata", ""),
+        ("chapter2", ""),
+    ]), jobs
+
+    # a new label re-renders what shows it but recomputes nothing
+    def relabel(cfg):
+        cfg["chapters"]["chapter2"]["cases"]["fig2_5"]["label"] = "renamed"
+
+    write_config(work / "cfg_label.yaml", relabel)
+    r = snakemake(work, "-n", "chapter2", configfile="cfg_label.yaml")
+    jobs = planned_jobs(r.stdout + r.stderr)
+    assert not [j for j in jobs if j[0].startswith("solve_")], jobs
+    assert ("chapter2_figure", "figure=fig_2_5") in jobs
+
+
+@pytest.mark.slow
+def test_figures_are_byte_stable(quick_run):
+    work, _ = quick_run
+    png = work / CH2 / "figures" / "fig_2_3.png"
+    pdf = work / CH2 / "figures" / "fig_2_3.pdf"
+    before = png.read_bytes(), pdf.read_bytes()
+    r = snakemake(work, "-j1", "-f", f"{CH2}/figures/fig_2_3.png")
+    assert r.returncode == 0, r.stderr[-2000:]
+    assert (png.read_bytes(), pdf.read_bytes()) == before
+
+
+def test_invalid_config_stops_before_any_job(tmp_path):
+    def negative_mass(cfg):
+        cfg["chapters"]["chapter2"]["cases"]["table2_6"]["vehicle"]["m_s"] = -1600.0
+
+    write_config(tmp_path / "cfg.yaml", negative_mass)
+    r = snakemake(tmp_path, "-j2", "chapter2")
+    assert r.returncode != 0
+    msg = [ln for ln in (r.stdout + r.stderr).splitlines() if "invalid config" in ln]
+    assert len(msg) == 1, r.stdout + r.stderr
+    assert msg[0].startswith("vbi: invalid config: chapters.chapter2.cases.table2_6.vehicle.m_s: ")
+    assert "> 0" in msg[0]
+    assert "Traceback" not in r.stderr
+    assert not (tmp_path / "results").exists()
+
+
+def test_unknown_case_key_is_rejected(tmp_path):
+    def typo(cfg):
+        cfg["chapters"]["chapter2"]["cases"]["fig2_3"]["sped"] = 5.0
+
+    write_config(tmp_path / "cfg.yaml", typo)
+    r = snakemake(tmp_path, "-n", "chapter2")
+    assert r.returncode != 0
+    assert "chapters.chapter2.cases.fig2_3.sped: unknown key" in r.stderr
+    assert not (tmp_path / "results").exists()
+
+
+def test_default_target_is_all(tmp_path):
+    write_config(tmp_path / "cfg.yaml")
+    r = snakemake(tmp_path, "-n")
+    assert r.returncode == 0, r.stderr[-2000:]
+    rules = {rule for rule, _ in planned_jobs(r.stdout + r.stderr)}
+    assert {"all", "chapter2_errata", "chapter2_figure", "solve_chapter2_fig2_3"} <= rules
+
+
+def test_quick_config_fully_overrides_the_default():
+    """``--configfile config/quick.yaml`` is merged into config/config.yaml by Snakemake:
+    the quick file must set every key the default sets, so the merge is the quick config."""
+    from snakemake.common.configfile import load_configfile
+    from snakemake.utils import update_config
+
+    default, quick = load_configfile(REPO / "config" / "config.yaml"), load_configfile(QUICK)
+    merged = load_configfile(REPO / "config" / "config.yaml")
+    update_config(merged, quick)
+    assert merged == quick
+    assert set(default["chapters"]["chapter2"]["cases"]) == set(
+        quick["chapters"]["chapter2"]["cases"])
+
+
+def test_configs_are_valid():
+    from vbi.config import iter_cases, load_config
+
+    for path in (REPO / "config" / "config.yaml", QUICK):
+        cases = list(iter_cases(load_config(path)))
+        assert {c for _, c, _ in cases} >= {"fig2_3", "table2_4", "table2_10", "fig2_15"}
+        assert all(case["seed"] == 20140101 for _, _, case in cases)

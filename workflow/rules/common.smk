@@ -1,0 +1,109 @@
+# Shared by every chapter: the validated case table, result paths, and one solver rule per case.
+#
+# Caching contract (DESIGN.md): a job sees, through `params:`, only its own case section (plain
+# JSON data, keys sorted) and vbi.__version__; scripts never read snakemake.config. Snakemake 9
+# reruns a job when its params change, so editing one case reruns that case's solver job and
+# what is built from its files, nothing else. The descriptive keys `label` and `thesis` are
+# left out of the solver params: relabelling a case re-renders, it never recomputes.
+#
+# One solver job per case (not per method): every method of a case gets the same params, so
+# the case is the unit of caching either way, and a job costs ~2 s of interpreter and import
+# time (numpy, scipy.stats, xarray) before any work; per-method jobs would double the quick
+# run. Each method still writes its own NetCDF, results/<chapter>/<case>/<method>.nc, with its
+# wall time in the `wall_time_s` attribute; the job's benchmark is results/benchmarks/.
+
+import json
+import re
+
+import vbi
+from vbi.config import canonical_json, config_sha256, iter_cases
+
+VBI_VERSION = vbi.__version__
+
+#: keys of a case that describe it but do not change any result
+DESCRIPTIVE_KEYS = ("label", "thesis")
+
+#: {chapter: {case_id: validated case (seed resolved), plain JSON data}}
+CASES = {}
+for _chapter, _case_id, _case in iter_cases(VALID_CONFIG):
+    CASES.setdefault(_chapter, {})[_case_id] = json.loads(canonical_json(_case))
+
+
+def case_section(chapter, case_id):
+    """The whole validated section of one case (for provenance hashes and labels)."""
+    return CASES[chapter][case_id]
+
+
+def solver_case(chapter, case_id):
+    """What a solver job receives: the case section minus its descriptive keys."""
+    return {k: v for k, v in CASES[chapter][case_id].items() if k not in DESCRIPTIVE_KEYS}
+
+
+def sections_sha256(chapter, case_ids):
+    """SHA-256 of the case sections a table or figure is built from."""
+    return config_sha256({c: CASES[chapter][c] for c in case_ids})
+
+
+def result(chapter, case_id, name):
+    """results/<chapter>/<case>/<name>.nc (name: a method, or deterministic_<solver>)."""
+    return f"results/{chapter}/{case_id}/{name}.nc"
+
+
+def solver_tasks(chapter, case_id):
+    """[[output name, method, solver override or None], ...] of one case's solver job.
+
+    Every method the case lists, plus the deterministic response of the fully coupled solver
+    (the thesis approximates it) and, where the case's own `deterministic` output is not a
+    decoupled one, the decoupled response, for the coupled-vs-decoupled comparison.
+    """
+    case = CASES[chapter][case_id]
+    tasks = [[m, m, None] for m in case["methods"]]
+    tasks.append(["deterministic_coupled", "deterministic", "coupled"])
+    if case["solver"] != "decoupled" or "deterministic" not in case["methods"]:
+        tasks.append(["deterministic_decoupled", "deterministic", "decoupled"])
+    return tasks
+
+
+def solver_outputs(chapter, case_id):
+    return {name: result(chapter, case_id, name) for name, _, _ in solver_tasks(chapter, case_id)}
+
+
+def reference(chapter, case_id, solver):
+    """Path of the case's deterministic response computed with `solver`."""
+    case = CASES[chapter][case_id]
+    if solver == "decoupled" and case["solver"] == "decoupled" and (
+            "deterministic" in case["methods"]):
+        return result(chapter, case_id, "deterministic")
+    return result(chapter, case_id, f"deterministic_{solver}")
+
+
+def case_results(chapter, case_id, names):
+    """Paths of the named outputs of one case (names not produced by the case are skipped)."""
+    have = solver_outputs(chapter, case_id)
+    return [have[n] for n in names if n in have]
+
+
+def solve_rule_name(chapter, case_id):
+    return "solve_" + re.sub(r"\W", "_", f"{chapter}_{case_id}")
+
+
+for _chapter, _cases in CASES.items():
+    for _case_id in _cases:
+
+        rule:
+            name:
+                solve_rule_name(_chapter, _case_id)
+            output:
+                **solver_outputs(_chapter, _case_id),
+            params:
+                case=solver_case(_chapter, _case_id),
+                case_id=_case_id,
+                tasks=solver_tasks(_chapter, _case_id),
+                vbi_version=VBI_VERSION,
+            log:
+                f"results/logs/{_chapter}/{_case_id}/solve.log",
+            benchmark:
+                f"results/benchmarks/{_chapter}/{_case_id}.tsv"
+            threads: 1
+            script:
+                "../scripts/solve_case.py"

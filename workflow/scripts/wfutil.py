@@ -1,0 +1,51 @@
+"""Helpers shared by the workflow scripts (importable: Snakemake puts this directory on
+``sys.path`` for ``script:`` jobs; outside Snakemake run the scripts from the repo root)."""
+
+from __future__ import annotations
+
+import logging
+import os
+import sys
+from pathlib import Path
+
+
+def setup_logging(log_path: str | os.PathLike | None, name: str) -> logging.Logger:
+    """Log to ``log_path`` (the rule's ``log:``) or to stderr; warnings are captured too."""
+    logger = logging.getLogger(name)
+    logger.setLevel(logging.INFO)
+    logger.handlers.clear()
+    if log_path:
+        Path(log_path).parent.mkdir(parents=True, exist_ok=True)
+        handler: logging.Handler = logging.FileHandler(log_path, mode="w", encoding="utf-8")
+    else:
+        handler = logging.StreamHandler(sys.stderr)
+    handler.setFormatter(logging.Formatter("%(levelname)s %(name)s: %(message)s"))
+    logger.addHandler(handler)
+    logging.captureWarnings(True)
+    wlog = logging.getLogger("py.warnings")
+    wlog.handlers.clear()
+    wlog.addHandler(handler)
+    return logger
+
+
+def load_results(paths) -> dict[str, dict[str, object]]:
+    """``{case_id: {name: Dataset}}`` from ``results/<chapter>/<case>/<name>.nc`` paths.
+
+    Files are read with :func:`vbi.io.read_dataset`, which raises ``StaleOutputError`` for a
+    corrupt file or one written by another vbi version.
+    """
+    from vbi.io import read_dataset
+
+    out: dict[str, dict[str, object]] = {}
+    for p in map(Path, paths):
+        out.setdefault(p.parent.name, {})[p.stem] = read_dataset(p)
+    return out
+
+
+def run_logged(logger: logging.Logger, func, *args, **kwargs):
+    """Call ``func``; log a traceback before re-raising, so the rule's log explains a failure."""
+    try:
+        return func(*args, **kwargs)
+    except Exception:
+        logger.exception("failed")
+        raise
