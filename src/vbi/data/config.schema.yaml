@@ -156,7 +156,7 @@ $defs:
         default: [deterministic]
         items:
           enum: [deterministic, mcsm, rvfmm, rvfmm2, iam, vertex, lhnpso, mcsm_interval,
-                 rimm, ripm, hsm]
+                 rimm, ripm, hsm, rimm_opt]
       samples:
         type: object
         additionalProperties: false

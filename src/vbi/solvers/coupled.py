@@ -178,16 +178,17 @@ class CoupledResult:
 
     deflection : ``(batch, nt)`` bridge deflection at ``x``.
     contact_force : ``(batch, n_axles, nt)`` downward force of each axle on the deck, zero
-        while the axle is off the span.
-    vehicle : ``(batch, n_dof, nt)`` vehicle displacements from the unloaded configuration.
+        while the axle is off the span (``None`` if not kept).
+    vehicle : ``(batch, n_dof, nt)`` vehicle displacements from the unloaded configuration
+        (``None`` if not kept).
     d_deflection : ``(batch, k, nt)`` derivatives of ``deflection`` with respect to the
         parameters ``sensitivities`` (DDM), or ``None``.
     """
 
     t: np.ndarray
     deflection: np.ndarray
-    contact_force: np.ndarray
-    vehicle: np.ndarray
+    contact_force: np.ndarray | None
+    vehicle: np.ndarray | None
     d_deflection: np.ndarray | None = None
     sensitivities: tuple[str, ...] = ()
 
@@ -648,7 +649,8 @@ class _System:
 # ---------------------------------------------------------------------------------------------
 def simulate(beam, p: Mapping, vehicle: Vehicle, v: float, x: float, t: np.ndarray,
              road=None, sensitivities: Sequence[str] | None = None, beta: float = 0.25,
-             gamma: float = 0.5, *, n_threads: int | None = None) -> CoupledResult:
+             gamma: float = 0.5, *, n_threads: int | None = None,
+             histories: bool = True) -> CoupledResult:
     """Coupled vehicle-bridge response by Newmark-beta, vectorised over a sample batch.
 
     Parameters
@@ -664,6 +666,9 @@ def simulate(beam, p: Mapping, vehicle: Vehicle, v: float, x: float, t: np.ndarr
     sensitivities : parameter names for exact derivatives of the deflection (DDM).
     beta, gamma : Newmark parameters (Eqs A.1-A.2); default average acceleration.
     n_threads : threads over batch chunks (default: up to 2, chunks >= 2048 samples).
+    histories : keep ``contact_force`` and ``vehicle``; ``False`` returns them as ``None``
+        (a quarter car's histories are 3x the deflection's memory: at 10,000 samples and
+        8,001 steps 1.9 GB, about a quarter of the run time in first-touch page faults).
 
     Returns
     -------
@@ -695,8 +700,8 @@ def simulate(beam, p: Mapping, vehicle: Vehicle, v: float, x: float, t: np.ndarr
     na, n, K, nt = probe.n_axles, vehicle.n_dof, len(names), t.size
     for n_ in names:  # fail early, before any integration
         probe.derivative(n_)
-    outs = (np.zeros((nt, nb)), np.zeros((nt, na, nb)), np.zeros((nt, n, nb)),
-            np.zeros((nt, K, nb)) if K else None)
+    outs = (np.zeros((nt, nb)), np.zeros((nt, na, nb)) if histories else None,
+            np.zeros((nt, n, nb)) if histories else None, np.zeros((nt, K, nb)) if K else None)
 
     if n_threads is None:
         n_threads = min(2, os.cpu_count() or 1)
@@ -717,8 +722,9 @@ def simulate(beam, p: Mapping, vehicle: Vehicle, v: float, x: float, t: np.ndarr
             for fut in [ex.submit(run, i) for i in range(n_chunks)]:
                 fut.result()
     w, fc, yv, dw = outs
-    return CoupledResult(t=t, deflection=w.T, contact_force=fc.transpose(2, 1, 0),
-                         vehicle=yv.transpose(2, 1, 0),
+    return CoupledResult(t=t, deflection=w.T,
+                         contact_force=None if fc is None else fc.transpose(2, 1, 0),
+                         vehicle=None if yv is None else yv.transpose(2, 1, 0),
                          d_deflection=None if dw is None else dw.transpose(2, 1, 0),
                          sensitivities=names)
 
@@ -741,6 +747,8 @@ def _integrate(basis, p, vehicle, v, x, t, road, names, beta, gamma, outs, nb):
             out[...] = (phix * q).sum(-2)
 
     def record(k, w, on):
+        if out_f is None:
+            return
         for i, a in enumerate(T):
             np.multiply(w.f[0, i], on[a], out=out_f[k, a])
         for i, a in enumerate(F):

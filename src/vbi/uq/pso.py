@@ -22,7 +22,6 @@ from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.stats import qmc
 
 W_MAX, W_MIN = 0.9, 0.4
 
@@ -54,6 +53,8 @@ def minimize(f: Callable[[np.ndarray], np.ndarray], lower, upper, *, n_particles
     span = hi - lo
     rng = np.random.default_rng([int(seed), 3])
     if variant == "lhnpso":
+        from scipy.stats import qmc  # lazy: scipy.stats costs ~1 s at start-up
+
         with warnings.catch_warnings():  # 50 particles is not a power of 2: fine here
             warnings.simplefilter("ignore", UserWarning)
             u = np.stack([qmc.Sobol(d=d, scramble=True, rng=rng).random(n_particles)

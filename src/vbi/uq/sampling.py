@@ -5,8 +5,6 @@ from __future__ import annotations
 from collections.abc import Mapping
 
 import numpy as np
-from scipy import stats
-from scipy.stats import qmc
 
 SAMPLERS = ("mc", "lhs", "sobol")
 
@@ -20,6 +18,9 @@ def standard_normal(n: int, d: int, seed: int, sampler: str = "mc") -> np.ndarra
     rng = np.random.default_rng([int(seed), 2])
     if sampler == "mc":
         return rng.standard_normal((n, d))
+    from scipy import stats  # imported here: scipy.stats costs ~1 s at start-up
+    from scipy.stats import qmc
+
     if sampler == "lhs":
         u = qmc.LatinHypercube(d=d, rng=rng).random(n)
     elif sampler == "sobol":
