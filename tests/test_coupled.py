@@ -1,8 +1,9 @@
 """Verification of the fully coupled Newmark solver (vbi.solvers.coupled).
 
 Each test compares against something independent of the solver's own algebra: the closed-form
-moving-load solution, scipy's solve_ivp on separately written ODEs, statics, the discrete
-energy of Newmark's free vibration, the convergence rate, and finite differences.
+moving-load solution, scipy's solve_ivp on separately written ODEs, a dense textbook Newmark
+implementation, statics, the discrete energy of Newmark's free vibration, the convergence rate,
+and finite differences of the solver itself (for the DDM sensitivities).
 """
 
 from __future__ import annotations

@@ -28,7 +28,7 @@ import numpy as np
 from vbi.bridge import ModalBeam
 from vbi.road import RoadProfile, make_profile
 from vbi.solvers import decoupled
-from vbi.vehicles import Vehicle, get_vehicle
+from vbi.vehicles import SinglePointLoad, Vehicle, get_vehicle
 
 BRIDGE_KEYS = ("L", "E", "I", "rho", "zeta")
 _CS_STEP = 1e-30  # relative complex step
@@ -100,12 +100,18 @@ class Model:
         """Deflection at ``x`` (m, positive downward), shape ``(batch, nt)``."""
         p, nb = self._params(theta)
         if self.solver == "coupled":
-            from vbi.solvers import coupled
-
-            res = coupled.simulate(self.beam, p, self.vehicle, self.speed, self.x, self.time,
-                                   road=self.road, **self.newmark)
+            res = self._simulate(p, histories=False)
             return np.broadcast_to(res.deflection, (nb, self.time.size))
         return self._decoupled(p, nb)
+
+    def _simulate(self, p, **kw):
+        """The coupled Newmark solver on this case (single-point contact: a moving force)."""
+        from vbi.solvers import coupled
+
+        vehicle = SinglePointLoad(self.vehicle) if self.contact == "single_point" \
+            else self.vehicle
+        return coupled.simulate(self.beam, p, vehicle, self.speed, self.x, self.time,
+                                road=self.road, **self.newmark, **kw)
 
     def _bridge_args(self, p, nb_bridge):
         if nb_bridge == 1:
@@ -164,10 +170,7 @@ class Model:
         """
         p, nb = self._params(theta)
         if self.solver == "coupled":
-            from vbi.solvers import coupled
-
-            return coupled.simulate(self.beam, p, self.vehicle, self.speed, self.x, self.time,
-                                    road=self.road, **self.newmark).contact_force
+            return self._simulate(p).contact_force
         axles = self.vehicle.axles(p, self.contact)
         t = self.time
         out = np.zeros((nb, len(axles), t.size))
@@ -189,10 +192,7 @@ class Model:
         names = list(names)
         p, nb = self._params(theta)
         if self.solver == "coupled":
-            from vbi.solvers import coupled
-
-            res = coupled.simulate(self.beam, p, self.vehicle, self.speed, self.x, self.time,
-                                   road=self.road, sensitivities=names, **self.newmark)
+            res = self._simulate(p, sensitivities=names, histories=False)
             return np.broadcast_to(res.d_deflection, (nb, len(names), self.time.size))
         k = len(names)
         rows = {n: np.repeat(np.broadcast_to(np.asarray(p[n], float), (nb,)), k).astype(complex)

@@ -67,13 +67,13 @@ def _batch(p: dict, names) -> tuple[int, object]:
 
 
 def _stack(rows, nb, dtype):
-    """Build an array (nb, n, n) or (nb, n) from nested lists of scalars/arrays."""
-    arr = np.asarray(rows, dtype=object)
-    out = np.zeros((nb,) + arr.shape, dtype=dtype)
-    for idx in np.ndindex(arr.shape):
-        out[(slice(None),) + idx] = np.broadcast_to(np.asarray(arr[idx], dtype=dtype).ravel()
-                                                    if np.ndim(arr[idx]) else arr[idx], (nb,))
-    return out
+    """Build an array ``(nb, n, n)`` or ``(nb, n)`` from nested lists whose entries are
+    scalars or ``(nb,)`` arrays (never through an object array, which would broadcast the
+    batch axis twice)."""
+    if isinstance(rows, (list, tuple)):
+        return np.stack([_stack(r, nb, dtype) for r in rows], axis=1)
+    e = np.asarray(rows, dtype=dtype)
+    return np.broadcast_to(e.reshape(-1) if e.ndim else e, (nb,)).copy()
 
 
 class MovingForce(Vehicle):
@@ -178,6 +178,27 @@ class HalfCar(Vehicle):
                     [0, 0, 0, p["m2"]]], nb, dtype)
         G = _stack([p["m_v"] * G_ACC, 0.0, p["m1"] * G_ACC, p["m2"] * G_ACC], nb, dtype)
         return M, C, K, G
+
+
+class SinglePointLoad(Vehicle):
+    """The thesis's single-point reading of a multi-axle vehicle (Eqs 3.13/4.11/4.16): its
+    whole weight as one moving force at ``x = v t``, with no vehicle DOFs, so the coupled
+    solver applies it as a moving force (used by ``contact: single_point``)."""
+
+    dof_names = ()
+
+    def __init__(self, vehicle: Vehicle):
+        self.base = vehicle
+        self.model = vehicle.model
+        self.parameters = vehicle.parameters
+
+    def axles(self, p, contact="single_point"):
+        return self.base.axles(p, "single_point")
+
+    def matrices(self, p):
+        nb, dtype = _batch(p, self.parameters)
+        z = np.zeros((nb, 0, 0), dtype)
+        return z, z, z, np.zeros((nb, 0), dtype)
 
 
 VEHICLES: dict[str, type[Vehicle]] = {

@@ -9,7 +9,8 @@ Bridge (Eq 5.40 written per unit modal coordinate; ``phi_j`` not mass-normalised
     m_j (q_j'' + 2 zeta_j w_j q_j' + w_j^2 q_j) = sum_a phi_j(x_a) f_a,   W(x, t) = phi(x)^T q
 
 with ``m_j = rho L / 2`` and ``phi_j = sin(j pi x / L)`` for the analytic beam (Eqs 2.6, 2.12,
-2.13); any basis with the small :class:`ModalBasis` protocol plugs in (Chapter 5 FE beam).
+2.13); any basis with the small :class:`ModalBasis` protocol plugs in, e.g. the Hermite FE modes
+of Chapter 5 (:class:`vbi.fe.FEBasis`).
 Vehicle (Eqs 5.34-5.36, 2.21-2.22; DOFs ``y`` positive downward from the unloaded state)::
 
     M_v y'' + C_v y' + K_v y = G - sum_a e_a f_a
@@ -234,21 +235,11 @@ def _cs_derivative(fun, p: dict, name: str) -> list[np.ndarray]:
 
 
 def _vehicle_matrices(vehicle: Vehicle, p: Mapping) -> list[np.ndarray]:
-    """``vehicle.matrices(p)`` checked to be ``(b, n, n)`` x 3 and ``(b, n)``.
-
-    Work-around: ``vbi.vehicles._stack`` turns a row set whose entries are *all* ``(batch,)``
-    arrays (e.g. the quarter car's ``K`` when ``k_s`` is sampled) into an object array with an
-    extra trailing batch axis and returns ``K[b', i, j, b] = K_ij[b]``. The diagonal ``b' = b``
-    is the intended matrix; it is taken here until that helper is fixed.
-    """
+    """``vehicle.matrices(p)`` checked to be ``(b, n, n)`` x 3 and ``(b, n)``."""
     n = vehicle.n_dof
     out = []
     for A, nd in zip(vehicle.matrices(p), (3, 3, 3, 2), strict=True):
         A = np.asarray(A)
-        if A.ndim == nd + 1:
-            nb = A.shape[0]
-            last = np.arange(nb) if A.shape[-1] == nb else np.zeros(nb, dtype=int)
-            A = A[(np.arange(nb),) + (slice(None),) * (nd - 1) + (last,)]
         if A.ndim != nd or A.shape[1:] != (n,) * (nd - 1):
             raise ValueError(f"vehicle {vehicle.model!r}: matrices() returned shape {A.shape}, "
                              f"expected (batch{', n' * (nd - 1)}) with n = {n}")
@@ -338,6 +329,7 @@ class _Geometry:
             self._on = (on_arr[0], on_dep[0])
             jump = np.any(on_arr != on_dep, axis=-1)[0]
             self.jumps = set(np.nonzero(jump)[0].tolist()) - {0}
+            self._arrive = self._node_arrays(on_arr[0])  # all nodes at once, (nt, ...)
 
     def _x(self, k):
         """Contact positions ``v t - d_a`` snapped onto the abutments, (b, [nt,] na)."""
@@ -360,15 +352,21 @@ class _Geometry:
             return np.zeros(xc.shape), np.zeros(xc.shape)
         return self.road.elevation(xc), self.road.slope(xc)
 
+    def _node_arrays(self, on, k=slice(None)):
+        """Shared geometry at nodes ``k`` for the on-span flags ``on`` (nodes, na)."""
+        T, F = self.tyre, self.force
+        phi = self._phi[k] * on[..., None]
+        psi = self._psi[k] * on[..., None]
+        W = np.ascontiguousarray(np.concatenate([phi[..., T, :], psi[..., T, :]], axis=-2))
+        return (W, np.ascontiguousarray(phi[..., F, :]), self._r[k][..., T, None],
+                (self._rs[k] * on)[..., T, None], on[..., None])
+
     def at(self, k: int, depart: bool = False):
         T, F = self.tyre, self.force
         if self.shared:
-            on = self._on[1 if depart else 0][k]  # (na,)
-            phi = self._phi[k] * on[:, None]
-            psi = self._psi[k] * on[:, None]
-            W = np.concatenate([phi[T], psi[T]])  # (2nc, nm)
-            return (W, phi[F], self._r[k][T][:, None], (self._rs[k] * on)[T][:, None],
-                    on[:, None])
+            if depart:
+                return self._node_arrays(self._on[1][k], k)
+            return tuple(a[k] for a in self._arrive)
         x = self._x(k)  # (B, na)
         on_arr, on_dep, _ = self._masks(x)
         on = on_dep if depart else on_arr
@@ -404,15 +402,16 @@ def _proj(W, X, out):
 
 
 def _inverse(S):
-    """Inverse of a batch-last stack ``(n, n, b)``, closed form for ``n <= 2``."""
-    n = S.shape[0]
+    """Inverse of stacked matrices ``(..., n, n, b)`` (batch last), closed form for n <= 2."""
+    n = S.shape[-2]
     if n == 1:
         return 1.0 / S
     if n == 2:
-        a, b, c, d = S[0, 0], S[0, 1], S[1, 0], S[1, 1]
+        a, b, c, d = S[..., 0, 0, :], S[..., 0, 1, :], S[..., 1, 0, :], S[..., 1, 1, :]
         idet = 1.0 / (a * d - b * c)
-        return np.array([[d * idet, -b * idet], [-c * idet, a * idet]])
-    return np.moveaxis(np.linalg.inv(np.moveaxis(S, -1, 0)), 0, -1)
+        return np.stack([np.stack([d * idet, -b * idet], -2),
+                         np.stack([-c * idet, a * idet], -2)], -3)
+    return np.moveaxis(np.linalg.inv(np.moveaxis(S, -1, -3)), -3, -1)
 
 
 def _mv(A, x, out):
@@ -444,20 +443,26 @@ class _Coefficients:
         self.ch = bdt2 * s.c
         self.nc = len(s.dofs)
 
-    def schur(self, W):
-        """``S^-1``, ``S = I + kap (E^T D_v^-1 E + Phi^T D_b^-1 Phi) + ch Psi^T D_b^-1 Phi``."""
+    def schur(self, W, per_sample: bool = False):
+        """``S^-1``, ``S = I + kap (E^T D_v^-1 E + Phi^T D_b^-1 Phi) + ch Psi^T D_b^-1 Phi``,
+        for ``W = [Phi; Psi]`` of one node ``(2 nc, nm[, B])`` or of a block of nodes
+        ``(m, 2 nc, nm)`` (shared geometry: one GEMM for the whole block); ``per_sample``:
+        ``W`` is ``(2 nc, nm, B)``."""
         nc = self.nc
         if not (nc and self.coupled):
             return None
-        phi, psi = W[:nc], W[nc:]
-        if W.ndim == 2:
-            prod = np.concatenate([(phi[:, None] * phi[None]).reshape(nc * nc, -1),
-                                   (psi[:, None] * phi[None]).reshape(nc * nc, -1)])
-            G = (prod @ self.Dbi).reshape(2, nc, nc, -1)
-            Gpp, Gsp = G[0], G[1]
-        else:
+        if per_sample:
+            phi, psi = W[:nc], W[nc:]
             Gpp = np.einsum("ajb,cjb,jb->acb", phi, phi, self.Dbi)
             Gsp = np.einsum("ajb,cjb,jb->acb", psi, phi, self.Dbi)
+        else:
+            phi, psi = W[..., :nc, :], W[..., nc:, :]
+            prod = np.concatenate([phi[..., :, None, :] * phi[..., None, :, :],
+                                   psi[..., :, None, :] * phi[..., None, :, :]], axis=-3)
+            lead = prod.shape[:-3]
+            G = (prod.reshape(-1, prod.shape[-1]) @ self.Dbi).reshape(
+                lead + (2, nc, nc, -1))
+            Gpp, Gsp = G[..., 0, :, :, :], G[..., 1, :, :, :]
         S = (np.eye(nc)[:, :, None] + self.kap[:, None] * (self.EDE + Gpp)
              + self.ch[:, None] * Gsp)
         return _inverse(S)
@@ -665,7 +670,8 @@ def simulate(beam, p: Mapping, vehicle: Vehicle, v: float, x: float, t: np.ndarr
     road : ``None`` (smooth) or a profile with ``elevation(x)`` and ``slope(x)`` (upward).
     sensitivities : parameter names for exact derivatives of the deflection (DDM).
     beta, gamma : Newmark parameters (Eqs A.1-A.2); default average acceleration.
-    n_threads : threads over batch chunks (default: up to 2, chunks >= 2048 samples).
+    n_threads : threads, one per batch chunk of at least 2,048 samples (default: up to 2);
+        samples are independent, so the split does not change the results.
     histories : keep ``contact_force`` and ``vehicle``; ``False`` returns them as ``None``
         (a quarter car's histories are 3x the deflection's memory: at 10,000 samples and
         8,001 steps 1.9 GB, about a quarter of the run time in first-touch page faults).
@@ -705,7 +711,7 @@ def simulate(beam, p: Mapping, vehicle: Vehicle, v: float, x: float, t: np.ndarr
 
     if n_threads is None:
         n_threads = min(2, os.cpu_count() or 1)
-    n_chunks = max(1, min(int(n_threads), nb // _MIN_CHUNK))
+    n_chunks = max(1, min(int(n_threads), nb // _MIN_CHUNK))  # one chunk per thread
     edges = np.linspace(0, nb, n_chunks + 1).astype(int)
 
     def run(i):
@@ -784,10 +790,19 @@ def _integrate(basis, p, vehicle, v, x, t, road, names, beta, gamma, outs, nb):
         S.solve(Dw, mass, None, g0, *S.pseudo(Dw, w, dA, g0))
         Dw.accept()
 
+    blk, Sblk = 128, None  # shared geometry: Schur complements for blocks of nodes
+
     # Newmark steps (Eqs A.1-A.7, acceleration form); the DDM with the same effective matrix
     for k1 in range(1, t.size):
         g = geo.at(k1)
-        Si = step.schur(g[0])
+        if not geo.shared:
+            Si = step.schur(g[0], per_sample=True)
+        elif nc:
+            if (k1 - 1) % blk == 0:
+                Sblk = step.schur(geo._arrive[0][k1:k1 + blk])
+            Si = Sblk[(k1 - 1) % blk]
+        else:
+            Si = None
         w.predict(dt, c1, c2)
         S.solve(w, step, Si, g, *S.loads(w, g))
         w.correct(bdt2, gdt)
