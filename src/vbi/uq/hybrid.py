@@ -276,18 +276,24 @@ def hsm(model, random_std: Mapping[str, float], dy: Mapping[str, float], *,
         mean = C @ (B0 + mB)  # (no, nt)
         var = np.einsum("oc,cdt,od->ot", C, cov, C)
         std = np.sqrt(np.maximum(var, 0.0))
-    else:
-        mean = np.zeros((no, model.time.size))
+    else:  # the nested loop itself, several outer samples per model call
+        nt = model.time.size
+        mean = np.zeros((no, nt))
         std = np.zeros_like(mean)
-        for o in range(no):
-            acc = StreamingMoments(model.response({k: v[o] for k, v in y.items()})[0].real)
-            for k0 in range(0, n_inner, batch_size):
-                th = {k: v[k0:k0 + batch_size] for k, v in xs.items()}
-                th.update({k: v[o] for k, v in y.items()})
-                acc.update(model.response(th).real)
+        bi = min(n_inner, batch_size)
+        go = max(1, batch_size // bi)
+        for o0 in range(0, no, go):
+            yo = {k: v[o0:o0 + go] for k, v in y.items()}
+            g = next(iter(yo.values())).size
+            acc = StreamingMoments(model.response(yo).real)  # shift: inner mean point
+            for k0 in range(0, n_inner, bi):
+                b = min(bi, n_inner - k0)
+                th = {k: np.repeat(v[k0:k0 + b], g) for k, v in xs.items()}
+                th.update({k: np.tile(v, b) for k, v in yo.items()})
+                acc.update(model.response(th).real.reshape(b, g, nt))
                 if bar is not None:
-                    bar.update(min(batch_size, n_inner - k0))
-            mean[o], std[o] = acc.mean, acc.std
+                    bar.update(b * g)
+            mean[o0:o0 + g], std[o0:o0 + g] = acc.mean, acc.std
     if bar is not None:
         bar.close()
     info = {"n_outer": n_all, "n_inner": n_inner, "shard": shard, "outer_range": (lo_o, hi_o),
