@@ -22,19 +22,17 @@ import cProfile
 import csv
 import importlib.util
 import io
-import platform
 import pstats
 import sys
 import time
-import tracemalloc
 from importlib import resources
 
-import numpy as np
-
-import vbi
 from vbi.model import Model
 from vbi.uq import mcsm, rvfmm
 from vbi.vehicles import get_vehicle
+
+sys.path.insert(0, str(__import__("pathlib").Path(__file__).parent))
+from _common import CPU, best_time, environment, fmt_s, markdown, peak_bytes  # noqa: E402
 
 BRIDGE = dict(L=40.0, E=3.2e10, I=0.15, rho=5200.0, zeta=0.05)
 QUARTER_CAR = dict(m_s=1600.0, m_u=160.0, k_s=1.8e5, c_s=960.0, k_t=7.2e7, c_t=960.0)
@@ -56,33 +54,6 @@ def sigmas(model: Model) -> dict[str, float]:
     return {k: COV * abs(model.nominal[k]) for k in RANDOM}
 
 
-def best_time(fn, repeats: int) -> float:
-    """Best wall time of ``repeats`` runs after a warm-up; the CPU time of every timed run
-    is kept in ``CPU`` (a loaded machine inflates wall time more than CPU time)."""
-    fn()  # warm-up (imports, caches, BLAS threads)
-    best = np.inf
-    for _ in range(repeats):
-        t0, c0 = time.perf_counter(), time.process_time()
-        fn()
-        wall, cpu = time.perf_counter() - t0, time.process_time() - c0
-        if wall < best:
-            best = wall
-            CPU[0] = cpu
-    return best
-
-
-CPU = [0.0]
-
-
-def peak_bytes(fn) -> int:
-    tracemalloc.start()
-    try:
-        fn()
-        return tracemalloc.get_traced_memory()[1]
-    finally:
-        tracemalloc.stop()
-
-
 def thesis_times() -> dict[str, tuple[float, float, float]]:
     """(Table 2.9 value, min, max over Tables 2.4-2.10): RVFMM in s, MCSM in h."""
     out: dict[str, list[float]] = {"RVFMM": [], "MCSM": []}
@@ -95,10 +66,6 @@ def thesis_times() -> dict[str, tuple[float, float, float]]:
                     if t == "2_9":
                         t29[r["method"]] = float(r["value"])
     return {k: (t29[k], min(v), max(v)) for k, v in out.items()}
-
-
-def fmt_s(s: float) -> str:
-    return f"{s * 1e3:.1f} ms" if s < 1 else f"{s:.2f} s"
 
 
 def run(args) -> tuple[list[tuple[str, str, str, str, str]], str]:
@@ -171,12 +138,6 @@ def run(args) -> tuple[list[tuple[str, str, str, str, str]], str]:
     return rows, prof
 
 
-def markdown(rows) -> str:
-    head = ("| quantity | measured | target | thesis | status |\n"
-            "|---|---|---|---|---|\n")
-    return head + "".join(f"| {' | '.join(r)} |\n" for r in rows)
-
-
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--quick", action="store_true",
@@ -186,9 +147,7 @@ def main(argv=None) -> int:
     ap.add_argument("--profile", action="store_true", help="cProfile the 10,000-sample MCSM")
     args = ap.parse_args(argv)
     rows, prof = run(args)
-    env = (f"vbi {vbi.__version__}, numpy {np.__version__}, Python "
-           f"{platform.python_version()}, {platform.machine()}; "
-           f"{'quick' if args.quick else 'full'} run\n\n")
+    env = environment(args.quick)
     table = markdown(rows)
     print(env + table)
     if prof:

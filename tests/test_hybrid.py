@@ -109,3 +109,18 @@ def test_optimised_lhnpso_matches_vertex_when_monotone(half_car_case):
     idx = np.searchsorted(m.time, np.array(times) - 1e-9)
     assert_allclose(p.mean_upper, v.mean_upper[idx], rtol=1e-9)
     assert_allclose(p.std_lower, v.std_lower[idx], rtol=1e-9)
+
+
+def test_superposed_perturbation_terms_equal_generic_derivatives(half_car_case):
+    """The exact superposition path of perturbation_terms (c(y) . B(x)) equals the model's
+    complex-step jacobian and finite-difference hessian."""
+    from vbi.uq.hybrid import perturbation_terms
+
+    m, sig, dy = _setup(half_car_case, 0.05, 0.2, contact="axles")
+    fast = perturbation_terms(m, sig, dy)
+    names = list(sig) + list(dy)
+    J = m.jacobian(names)[0]
+    H = m.hessian(names)[0]
+    ref = (m.response()[0], J[:3], J[3:], H[:3, 3:])
+    for a, b in zip(fast, ref, strict=True):
+        assert_allclose(a, b, rtol=1e-6, atol=1e-7 * np.abs(b).max())

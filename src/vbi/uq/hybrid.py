@@ -66,14 +66,37 @@ def _signs(m: int) -> np.ndarray:
 
 def perturbation_terms(model, random_std: Mapping[str, float], dy: Mapping[str, float],
                        at: Mapping | None = None):
-    """``W``, ``dW/dx`` (k_r, nt), ``dW/dy`` (k_i, nt), ``d2W/dx dy`` (k_r, k_i, nt) at ``at``."""
+    """``W``, ``dW/dx`` (k_r, nt), ``dW/dy`` (k_i, nt), ``d2W/dx dy`` (k_r, k_i, nt) at ``at``.
+
+    When the model is linear in load coefficients ``c(y)`` with a basis ``B(x)``
+    (:func:`_linear_split`), ``W = c . B`` gives every term exactly from complex-step
+    derivatives of ``B`` and ``c`` alone: ``dW/dx_i = c . dB/dx_i``, ``dW/dy_j = dc/dy_j . B``
+    and ``d2W/dx_i dy_j = dc/dy_j . dB/dx_i``. Otherwise the model's jacobian and hessian.
+    """
     rn, yn = list(random_std), list(dy)
+    if at is None and _linear_split(model, random_std, dy):
+        B0 = model.load_basis()[0]  # (n_c, nt)
+        c0 = model.load_coefficients()[0]  # (n_c,)
+        dB = _complex_step(model.load_basis, model, rn)[:, 0]  # (k_r, n_c, nt)
+        dc = _complex_step(model.load_coefficients, model, yn)[:, 0]  # (k_i, n_c)
+        W = c0 @ B0
+        return (W, np.einsum("c,ict->it", c0, dB), dc @ B0,
+                np.einsum("jc,ict->ijt", dc, dB))
     names = rn + yn
     W = model.response(at)[0].real
     J = model.jacobian(names, at)[0]
     H = model.hessian(names, at)[0]
     kr = len(rn)
     return W, J[:kr], J[kr:], H[:kr, kr:]
+
+
+def _complex_step(fun, model, names, h_rel=1e-30):
+    """d fun(theta) / d theta_k at the nominal point for each name: ``(k, ...)``."""
+    out = []
+    for k in names:
+        h = h_rel * max(abs(model.nominal[k]), 1e-300)
+        out.append(np.imag(fun({k: np.array([model.nominal[k] + 1j * h])})) / h)
+    return np.stack(out)
 
 
 def _min_box_lsq(A, b, lo, hi):
