@@ -124,3 +124,28 @@ def read_dataset(path: str | os.PathLike, *, check_version: bool = True) -> xr.D
         raise StaleOutputError(f"{path}: written by vbi {ds.attrs.get('vbi_version')!r}, "
                                f"this is {vbi.__version__}")
     return ds
+
+
+def stale_reason(path: str | os.PathLike) -> str | None:
+    """Why an existing vbi NetCDF file must not be reused, or ``None`` if it is sound.
+
+    A cheap check (header only): the file opens as NetCDF, carries the provenance attributes
+    of SPEC.md and was written by this vbi version. The workflow calls it on every expected
+    output before planning, so a corrupt, truncated or other-version file is rebuilt rather
+    than silently reused.
+    """
+    import netCDF4
+
+    try:
+        with netCDF4.Dataset(path, "r") as nc:
+            attrs = {k: nc.getncattr(k) for k in nc.ncattrs()}
+            if "time" not in nc.variables:
+                return "no time coordinate"
+    except Exception as exc:  # noqa: BLE001  unreadable is the answer, whatever the cause
+        return f"unreadable ({type(exc).__name__})"
+    missing = [k for k in ("vbi_version", "method", "config_sha256") if k not in attrs]
+    if missing:
+        return f"missing attributes {missing}"
+    if attrs["vbi_version"] != vbi.__version__:
+        return f"written by vbi {attrs['vbi_version']}, this is {vbi.__version__}"
+    return None
