@@ -36,11 +36,16 @@ except Exception as err:  # WorkflowError with a multi-line jsonschema report: k
 
 include: "workflow/rules/common.smk"
 include: "workflow/rules/chapter2.smk"
-# include: "workflow/rules/chapter3.smk"   (Chapters 3-5: one file each, a rule `chapterN`)
+include: "workflow/rules/chapter3.smk"
+include: "workflow/rules/chapter4.smk"
+include: "workflow/rules/chapter5.smk"
 
 
 rule all:
-    """Every chapter (for now Chapter 2; add rules.chapter3.input ... here)."""
+    """Every chapter (Chapters 2-5)."""
     default_target: True
     input:
         rules.chapter2.input,
+        rules.chapter3.input,
+        rules.chapter4.input,
+        rules.chapter5.input,

@@ -14,7 +14,7 @@ from numpy.testing import assert_allclose
 from scipy.integrate import solve_ivp
 
 from vbi.bridge import ModalBeam, static_deflection
-from vbi.model import Model
+from vbi.model import Model, build_model
 from vbi.road import thesis_profile
 from vbi.solvers import coupled
 from vbi.vehicles import G_ACC, Axle, HalfCar, MovingForce, QuarterCar, Vehicle
@@ -179,15 +179,17 @@ def test_newmark_time_step_convergence_is_second_order(vehicle, bridge, params, 
         assert diff[-1] < 1e-3 * np.abs(X[-1]).max()
 
 
-def test_block_elimination_equals_dense_newmark():
-    """The block-eliminated acceleration-form step equals a dense textbook implementation of
-    Eqs 5.42-5.43 (tyres on the axle DOFs) and Eqs A.3-A.7 written out here: half car on a
-    rough road (two tyres, convective term, time-varying K(t), C(t)), no node at an abutment."""
+@pytest.mark.parametrize("kernel", ["block", "dense"])
+def test_block_elimination_equals_dense_newmark(kernel):
+    """The block-eliminated acceleration-form step (and the dense small-batch kernel) equals a
+    dense textbook implementation of Eqs 5.42-5.43 (tyres on the axle DOFs) and Eqs A.3-A.7
+    written out here: half car on a rough road (two tyres, convective term, time-varying
+    K(t), C(t)), no node at an abutment."""
     L, nm, v, dt, x = 40.0, 4, 7.3, 0.01, 17.0
     p = {**BRIDGE3, **HCAR}
     road = thesis_profile(L, n_harmonics=50, seed=5)
     t = grid((L + HCAR["S"]) / v + 0.3, dt)
-    res = coupled.simulate(ModalBeam(nm), p, HalfCar(), v, x, t, road=road)
+    res = coupled.simulate(ModalBeam(nm), p, HalfCar(), v, x, t, road=road, kernel=kernel)
 
     beam, veh = ModalBeam(nm), HalfCar()
     w = beam.omega(L, p["E"], p["I"], p["rho"])
@@ -393,3 +395,194 @@ def test_batch_equals_single_runs_and_model_interface():
     with pytest.raises(KeyError, match="sensitivities"):
         coupled.simulate(ModalBeam(4), {**BRIDGE3, **HCAR}, HalfCar(), 10.0, 20.0, t,
                          sensitivities=["nope"])
+
+
+# ---------------------------------------------------------------------------------------------
+# 7. second-order DDM against finite differences of the first-order DDM
+# ---------------------------------------------------------------------------------------------
+RANDOM5 = ("rho", "E", "I")  # Chapter 5: random bridge parameters
+INTERVAL5 = ("m1", "m2", "m_v")  # Chapter 5: interval vehicle masses
+MIXED5 = [(a, b) for a in RANDOM5 for b in INTERVAL5]
+
+
+def fd_of_ddm(simulate_ddm, p0, names, wrt, h_rel=1e-4):
+    """Fourth-order central differences along each of ``wrt`` of the first-order DDM
+    ``simulate_ddm(p, names) -> (batch, k, nt)``, all stencil runs in one batch:
+    ``(len(wrt), k, nt)``, entry ``[j, i] = d/d wrt_j (dW/d names_i)``."""
+    m, stencil = len(wrt), np.array([2.0, 1.0, -1.0, -2.0])
+    pb = {key: np.full(4 * m, float(val)) for key, val in p0.items()}
+    h = np.array([h_rel * p0[n] for n in wrt])
+    for j, n in enumerate(wrt):
+        pb[n][4 * j:4 * j + 4] += stencil * h[j]
+    J = simulate_ddm(pb, names).reshape(m, 4, len(names), -1)
+    return (-J[:, 0] + 8 * J[:, 1] - 8 * J[:, 2] + J[:, 3]) / (12 * h[:, None, None])
+
+
+def fe_half_car_model(**kw):
+    """The Chapter 5 case (half car on the Hermite FE bridge, coupled), short and coarse."""
+    case = dict(vehicle=dict(model="half_car", **HCAR),
+                bridge=dict(BRIDGE3, n_modes=4, n_elements=20), speed=10.0, x=20.0, dt=0.02,
+                solver="coupled")
+    case.update(kw)
+    return build_model(case)
+
+
+@pytest.mark.parametrize("basis", ["analytic_rough", "fe"])
+def test_second_order_ddm_equals_finite_differences_of_first_order(basis):
+    """d2W/(dtheta_i dtheta_j) by the second-order DDM equals the fourth-order central
+    difference (step 1e-4 relative) of the first-order DDM of the same Newmark solver, to 1e-6
+    of max |d2W|: the mixed random x interval block (rho, E, I) x (m1, m2, m_v) of RIMM/RIPM,
+    the pure E-E and m_v-m_v terms, and (analytic beam on a rough road, with axles entering and
+    leaving at grid nodes) pairs with tyre stiffness/damping, whose pseudo-load has the
+    time-varying tyre terms dk ds + dc ds'."""
+    v, dt = 10.0, 0.02
+    if basis == "fe":
+        model = fe_half_car_model()
+        beam, road, t = model.beam, None, model.time
+    else:
+        beam, road = ModalBeam(4), thesis_profile(40.0, n_harmonics=100, seed=3)
+        t = grid((40.0 + HCAR["S"]) / v + 0.5, dt)
+    p0 = {**BRIDGE3, **HCAR}
+    names = RANDOM5 + INTERVAL5 + (("k_t1", "c_t2") if basis != "fe" else ())
+    pairs = MIXED5 + [("E", "E"), ("m_v", "m_v")]
+    if basis != "fe":
+        pairs += [("k_t1", "rho"), ("k_t1", "m_v"), ("c_t2", "E"), ("c_t2", "m1"),
+                  ("k_t1", "k_t1")]
+    wrt = tuple(dict.fromkeys(b for _, b in pairs))
+
+    def run(p, sens, **kw):
+        return coupled.simulate(beam, p, HalfCar(), v, 20.0, t, road=road, sensitivities=sens,
+                                histories=False, **kw)
+
+    res = run(p0, names, second_order=pairs)
+    assert res.d2_deflection.shape == (1, len(pairs), t.size)
+    assert res.pairs == tuple(pairs)
+    fd = fd_of_ddm(lambda p, s: run(p, s).d_deflection, p0, names, wrt)
+    for q, (a, b) in enumerate(pairs):
+        d2 = res.d2_deflection[0, q]
+        ref = fd[wrt.index(b), names.index(a)]
+        scale = np.abs(d2).max()
+        assert scale > 0, (a, b)
+        assert np.abs(d2 - ref).max() < 1e-6 * scale, (a, b)
+
+
+def test_second_order_ddm_symmetry_batching_and_errors():
+    """(i, j) and (j, i) agree (their pseudo-loads are assembled in different orders and the
+    assembly second derivative is differenced along the other parameter); the full block
+    (second_order=True) is symmetric and contains the listed pairs; a batch with sample-
+    dependent parameters and geometry (axle spacing S, per-sample shapes) equals single runs;
+    pair names must be first-order sensitivities."""
+    rng = np.random.default_rng(7)
+    road = thesis_profile(40.0, n_harmonics=50, seed=2)
+    t = grid(5.0, 0.02)
+    names = ("E", "rho", "m1", "m_v", "k_s2")
+    pairs = [("E", "m1"), ("m1", "E"), ("rho", "m_v"), ("m_v", "rho"), ("k_s2", "k_s2")]
+    p = {**BRIDGE3, **HCAR}
+
+    def run(pp, **kw):
+        return coupled.simulate(ModalBeam(3), pp, HalfCar(), 10.0, 20.0, t, road=road,
+                                sensitivities=names, histories=False, **kw)
+
+    one = run(p, second_order=pairs).d2_deflection[0]
+    for q in (0, 2):
+        assert_allclose(one[q], one[q + 1], rtol=0, atol=1e-9 * np.abs(one[q]).max())
+    full = run(p, second_order=True)
+    H = full.d2_deflection[0]
+    assert H.shape == (5, 5, t.size)
+    assert_allclose(H, H.transpose(1, 0, 2), rtol=0, atol=0)
+    for q, (a, b) in enumerate(pairs):
+        assert_allclose(H[names.index(a), names.index(b)], one[q], rtol=0,
+                        atol=1e-9 * np.abs(one[q]).max())
+
+    for key in ("E", "m_v", "k_s1", "S"):
+        p[key] = p[key] * (1 + 0.05 * rng.standard_normal(3))
+    batch = run(p, second_order=pairs)
+    for i in range(3):
+        pi = {k: np.ravel(a)[i] if np.ndim(a) else a for k, a in p.items()}
+        single = run(pi, second_order=pairs)
+        for X, Y in ((batch.d2_deflection, single.d2_deflection),
+                     (batch.d_deflection, single.d_deflection)):
+            assert_allclose(X[i], Y[0], rtol=1e-12, atol=1e-12 * np.abs(Y[0]).max())
+
+    with pytest.raises(KeyError, match="not in sensitivities"):
+        run({**BRIDGE3, **HCAR}, second_order=[("E", "m2")])
+    with pytest.raises(TypeError, match="pair"):
+        run({**BRIDGE3, **HCAR}, second_order=[("E", "m1", "rho")])
+
+
+def _hessian_fd_of_ddm(model, names, theta=None):
+    """The Model.hessian that the second-order DDM replaced for solver='coupled': central
+    differences (step 1e-4 relative) of DDM Jacobians, symmetrised."""
+    p, nb = model._params(theta)
+    k = len(names)
+    out = np.zeros((nb, k, k, model.time.size))
+    for j, n in enumerate(names):
+        base = np.broadcast_to(np.asarray(p[n], float), (nb,))
+        h = 1e-4 * np.maximum(np.abs(base), 1e-300)
+        Jp = model.jacobian(names, {**p, n: base + h})
+        Jm = model.jacobian(names, {**p, n: base - h})
+        out[:, :, j] = (Jp - Jm) / (2 * h[:, None, None])
+    return 0.5 * (out + out.transpose(0, 2, 1, 3))
+
+
+@pytest.mark.parametrize("contact", ["axles", "single_point"])
+def test_model_hessian_coupled_is_second_order_ddm(contact):
+    """Model.hessian(solver='coupled', FE bridge) is the second-order DDM and agrees with the
+    central differences of DDM Jacobians it replaced to 3e-6 of each entry's max (the
+    truncation error of that second-order difference: 2e-8 .. 1.1e-6 here). Single-point
+    contact: a moving force (m1 + m2 + m_v) g, linear in the masses, so the second mass
+    derivatives are exactly zero (the assembly's second derivative is differenced from
+    bit-identical complex-step values, and nothing else feeds the pseudo-load)."""
+    veh = dict(model="half_car", contact=contact, **HCAR)
+    model = fe_half_car_model(vehicle=veh)
+    names = list(RANDOM5 + INTERVAL5)
+    H = model.hessian(names)
+    res = model._simulate(model.nominal, sensitivities=names, second_order=True,
+                          histories=False)
+    assert_allclose(H, res.d2_deflection, rtol=0, atol=0)
+    ref = _hessian_fd_of_ddm(model, names)
+    for i in range(len(names)):
+        for j in range(len(names)):
+            scale = np.abs(ref[0, i, j]).max()
+            if contact == "single_point" and i >= 3 and j >= 3:
+                assert np.all(H[0, i, j] == 0.0)
+                continue
+            assert scale > 0
+            assert np.abs(H[0, i, j] - ref[0, i, j]).max() < 3e-6 * scale, (names[i], names[j])
+
+
+@pytest.mark.parametrize("case", ["quarter_car_rough", "half_car_fe", "point_loads"])
+def test_dense_kernel_equals_block_elimination(case):
+    """The dense small-batch kernel (assembled matrices, predictor-solve-corrector folded into
+    one matrix per node) and the block elimination give the same response, histories, first-
+    and second-order DDM, for one sample and for a batch of three: rough road (axles at the
+    abutments at grid nodes: re-equilibrations), Hermite FE modes, moving forces."""
+    from vbi.fe import FEBasis
+
+    road = thesis_profile(40.0, n_harmonics=60, seed=5) if case == "quarter_car_rough" else None
+    beam, p, veh, names = {
+        "quarter_car_rough": (ModalBeam(3), {**BRIDGE2, **QCAR}, QuarterCar(),
+                              ("E", "m_s", "k_t", "c_t", "zeta")),
+        "half_car_fe": (FEBasis(4, 20), {**BRIDGE3, **HCAR}, HalfCar(),
+                        ("rho", "E", "I", "m1", "m_v", "c_t1")),
+        "point_loads": (ModalBeam(3), {**BRIDGE2, "P1": 1e4, "P2": 2e4, "S": 3.0},
+                        PointLoads(), ("E", "P1", "rho")),
+    }[case]
+    t = grid(5.0, 0.02)
+    for batch in (1, 3):
+        pp = dict(p)
+        if batch > 1:
+            pp["E"] = p["E"] * np.array([1.0, 1.03, 0.97])
+            pp["rho"] = p["rho"] * np.array([1.0, 0.98, 1.01])
+        r = [coupled.simulate(beam, pp, veh, 10.0, 20.0, t, road=road, sensitivities=names,
+                              second_order=True, kernel=kern) for kern in ("dense", "block")]
+        for attr, tol in (("deflection", 1e-13), ("contact_force", 1e-12), ("vehicle", 1e-13),
+                          ("d_deflection", 1e-10), ("d2_deflection", 1e-10)):
+            a, b = getattr(r[0], attr), getattr(r[1], attr)
+            assert a.shape == b.shape
+            if b.size:
+                scale = np.abs(b).max(axis=-1, keepdims=True)
+                assert np.all(np.abs(a - b) <= tol * scale), (attr, batch)
+    with pytest.raises(ValueError, match="common to the batch"):
+        coupled.simulate(ModalBeam(3), {**BRIDGE3, **HCAR, "S": np.array([4.0, 4.2])},
+                         HalfCar(), 10.0, 20.0, t, kernel="dense")

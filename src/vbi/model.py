@@ -15,8 +15,8 @@ Sensitivities
 -------------
 decoupled solver: complex step on the closed form (exact to round-off); second derivatives by
 central differences of complex-step gradients (truncation ~1e-8 relative).
-coupled solver: direct differentiation of the Newmark recursion (DDM), second derivatives by
-central differences of DDM gradients.
+coupled solver: direct differentiation of the Newmark recursion (DDM), first and second
+order (exact for the discrete scheme).
 """
 
 from __future__ import annotations
@@ -208,10 +208,15 @@ class Model:
         return np.imag(W) / H
 
     def hessian(self, names: Sequence[str], theta: Mapping | None = None) -> np.ndarray:
-        """Second derivatives ``(batch, k, k, nt)`` by central differences of exact gradients."""
+        """Second derivatives ``(batch, k, k, nt)``: coupled solver, exact second-order DDM of
+        the Newmark recursion (:func:`vbi.solvers.coupled.simulate`, ``second_order=True``);
+        decoupled, central differences of exact gradients."""
         names = list(names)
         p, nb = self._params(theta)
         k = len(names)
+        if self.solver == "coupled":
+            res = self._simulate(p, sensitivities=names, second_order=True, histories=False)
+            return np.broadcast_to(res.d2_deflection, (nb, k, k, self.time.size))
         out = np.zeros((nb, k, k, self.time.size))
         for j, n in enumerate(names):
             base = np.broadcast_to(np.asarray(p[n], float), (nb,))

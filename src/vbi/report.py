@@ -19,8 +19,8 @@ from collections.abc import Iterable, Mapping, Sequence
 from importlib import resources
 from pathlib import Path
 
-__all__ = ["thesis_rows", "thesis_values", "thesis_compute_times", "pct_diff", "fmt_sig",
-           "atomic_write_text", "write_csv", "markdown_table", "nearest_index"]
+__all__ = ["thesis_rows", "thesis_values", "thesis_bounds", "thesis_compute_times", "pct_diff",
+           "fmt_sig", "atomic_write_text", "write_csv", "markdown_table", "nearest_index"]
 
 #: thesis compute-time units as printed -> seconds
 _UNIT_SECONDS = {"seconds": 1.0, "hours": 3600.0}
@@ -51,6 +51,42 @@ def thesis_values(table: str, quantity: str = "std") -> dict[str, dict[float, fl
         if r["quantity"] != quantity or not r["time_s"]:
             continue
         out.setdefault(r["method"], {})[float(r["time_s"])] = float(r["value"])
+    return out
+
+
+#: method headers of the Chapter 3 tables as printed -> one name ("PSO" is LHNPSO, Sec 3.6.2)
+_CH3_METHODS = {"PSO": "LHNPSO", "LHNPSO": "LHNPSO", "IAM": "IAM", "MCSM": "MCSM"}
+
+
+def thesis_bounds(table: str) -> dict[float, dict[str, dict[str, float]]]:
+    """Bounds of a Chapter 3 interval table (3.3-3.10) by ICR row, ordered by value.
+
+    Returns ``{icr: {method: {"lower": v, "upper": v}, "difference": {"lower": %, "upper": %},
+    "swapped": bool}}`` with ``method`` one of ``IAM``, ``LHNPSO`` (printed "PSO" or
+    "LHNPSO"), ``MCSM``. Each method's pair is ordered ``lower <= upper``; ``swapped`` is True
+    where the printed block headers say the opposite (Tables 3.4-3.6, README item 7), and the
+    printed differences follow their values.
+    """
+    printed: dict[float, dict] = {}
+    for r in thesis_rows(table):
+        icr = float(r["param_value"])
+        row = printed.setdefault(icr, {})
+        if r["quantity"] in ("lower_bound", "upper_bound"):
+            m = _CH3_METHODS[r["method"]]
+            row.setdefault(m, {})[r["bound"]] = float(r["value"])
+        elif r["quantity"] == "difference_percent":
+            row.setdefault("difference", {})[r["bound"]] = float(r["value"])
+    out = {}
+    for icr, row in printed.items():
+        methods = [m for m in row if m != "difference"]
+        swapped = all(row[m]["lower"] > row[m]["upper"] for m in methods)
+        flip = {"lower": "upper", "upper": "lower"} if swapped else {"lower": "lower",
+                                                                     "upper": "upper"}
+        entry: dict = {"swapped": swapped}
+        for m in methods:
+            entry[m] = {flip[b]: v for b, v in row[m].items()}
+        entry["difference"] = {flip[b]: v for b, v in row.get("difference", {}).items()}
+        out[icr] = entry
     return out
 
 

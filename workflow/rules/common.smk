@@ -87,7 +87,14 @@ def solve_rule_name(chapter, case_id):
     return "solve_" + re.sub(r"\W", "_", f"{chapter}_{case_id}")
 
 
+#: chapters whose rules file defines its own solver jobs (chapter3.smk: several cases per job;
+#: chapter4.smk, chapter5.smk: HSM in shards); every other chapter gets one generic job per
+#: case below
+OWN_SOLVER_RULES = ("chapter3", "chapter4", "chapter5")
+
 for _chapter, _cases in CASES.items():
+    if _chapter in OWN_SOLVER_RULES:
+        continue
     for _case_id in _cases:
 
         rule:

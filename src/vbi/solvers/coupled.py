@@ -1,6 +1,7 @@
 """Fully coupled vehicle-bridge interaction in modal coordinates (thesis Eqs 5.34-5.43),
-integrated with Newmark-beta (Appendix Eqs A.1-A.7), with exact first-order sensitivities by
-direct differentiation of the discrete recursion (the DDM of Eqs A.8-A.11, re-derived).
+integrated with Newmark-beta (Appendix Eqs A.1-A.7), with exact first- and second-order
+sensitivities by direct differentiation of the discrete recursion (the DDM of Eqs A.8-A.16,
+re-derived from the recursion, not transcribed).
 
 Formulation
 -----------
@@ -49,6 +50,11 @@ with ``f~`` the tyre forces at the predictor state; the solution ``f`` is the co
 ``t_{k+1}``. ``S`` is inverted in closed form (``n_c <= 2``), vectorised over the samples
 (batch-last arrays); shape vectors are precomputed once when the geometry is common to all
 samples, and large batches are split over threads (independent samples, numpy releases the GIL).
+For a few samples (single runs with sensitivities: RVFMM, RIMM/RIPM) the Python overhead of
+these many small operations dominates; a dense kernel (:class:`_Dense`, ``kernel=``) then uses
+the assembled ``(N, N)`` matrices, folds predictor, solve and corrector into one matrix per
+node and advances the response and every DDM direction as one stacked state (~10x faster at
+batch 1; same numbers to round-off).
 
 Initial state: bridge at rest and undeformed, vehicle in static equilibrium on the rigid road
 including the road elevation under each axle at ``t = 0``, zero velocities, accelerations from
@@ -69,6 +75,35 @@ Derivatives of the assembled quantities (modal masses, frequencies, damping rati
 ``M_v, C_v, K_v, G``, ``k_t, c_t, P``) are taken by complex step on the assembly functions only
 (exact to round-off); the recursion itself runs in real arithmetic. Parameters that move the
 contact points or the span (``L``, axle spacing ``S``) are rejected (on-span windows).
+
+Second order (``second_order=``). The Newmark relations are linear with parameter-free
+coefficients, so differentiating the first-order recursion once more (w.r.t. ``b``; ``_a``
+marks ``d/da``, ``_ab`` the second derivative) gives, once more, the same predictor,
+corrector and effective matrix for ``(u_ab, v_ab, a_ab)``, under the pseudo-load at
+``t_{k+1}``::
+
+    M a_ab + C v_ab + K u_ab = F_ab - M_ab a - C_ab v - K_ab u
+                               - (M_a a_b + C_a v_b + K_a u_b) - (M_b a_a + C_b v_a + K_b u_a)
+
+with the primal and first-order states at ``t_{k+1}`` (so the three levels are advanced in
+that order at every node). The tyre-force part of ``C, K, F`` is differentiated in the force
+itself: ``f_ab = k s_ab + c s'_ab + k_ab s + c_ab s' + k_a s_b + c_a s'_b + k_b s_a + c_b s'_a``,
+``s_a = e^T y_a - Phi^T q_a``, ``s'_a = e^T y'_a - Phi^T q'_a - Psi^T q_a`` (the road does not
+depend on the parameters; ``s``, ``s'`` include it). Initial state:
+``K_st y_ab = G_ab - E k_ab r_0 - K_st,ab y_0 - K_st,a y_b - K_st,b y_a``, ``q_ab = 0``, and
+``a_ab`` from the twice-differentiated equilibrium at ``t = 0`` and at every
+re-equilibration. Compared with the appendix, this is Eqs A.12-A.16 in acceleration form with
+the loads' derivatives that A.9/A.12 omit (``F_a``, ``F_ab``: the gravity and axle loads depend
+on the masses) and the damping terms of A.14 with ``delta_1, delta_4, delta_5`` where A.14
+prints ``delta_0, delta_2, delta_3`` (ERRATA.md). Assembly second derivatives: fourth-order
+central differences (step 1e-3 relative) of the complex-step first derivatives, on the
+assembly functions only (:func:`_cs_fd_second`; ~1e-12 relative). For a bridge parameter with
+a vehicle mass (and, the vehicles being linear in their masses, mass with mass) every
+assembled array gets an exactly zero second derivative (the differenced complex-step values
+are bit-identical); when all requested pairs are such (the mixed random x interval block of
+RIMM/RIPM), the explicit part ``F_ab - M_ab a - ...`` is skipped and only the cross terms
+remain. This is detected from the numbers, not assumed. Tests: central differences of the
+first-order DDM agree to ~1e-9 (the differences' own accuracy).
 """
 
 from __future__ import annotations
@@ -85,8 +120,11 @@ from vbi.bridge import ModalBeam
 from vbi.vehicles import Vehicle
 
 _CS_STEP = 1e-20  # relative complex step on the assembly functions
+_FD_STEP = 1e-3  # relative real step of the 4th-order difference of complex-step derivatives
+_FD_STENCIL = np.array([2.0, 1.0, -1.0, -2.0])  # offsets / h; weights (-1, 8, -8, 1) / 12
 _SNAP = 1e-9  # a contact point within _SNAP * L of an abutment is exactly at it
 _MIN_CHUNK = 2048  # smallest batch chunk worth a thread of its own
+_DENSE_MAX = 8  # batch chunks up to this size use the dense kernel (kernel='auto')
 
 
 # ---------------------------------------------------------------------------------------------
@@ -184,6 +222,9 @@ class CoupledResult:
         (``None`` if not kept).
     d_deflection : ``(batch, k, nt)`` derivatives of ``deflection`` with respect to the
         parameters ``sensitivities`` (DDM), or ``None``.
+    d2_deflection : second derivatives (second-order DDM), or ``None``: ``(batch, n_pairs,
+        nt)`` for the name pairs ``pairs``, or the symmetric ``(batch, k, k, nt)`` block
+        over ``sensitivities`` when ``simulate(..., second_order=True)``.
     """
 
     t: np.ndarray
@@ -192,6 +233,8 @@ class CoupledResult:
     vehicle: np.ndarray | None
     d_deflection: np.ndarray | None = None
     sensitivities: tuple[str, ...] = ()
+    d2_deflection: np.ndarray | None = None
+    pairs: tuple[tuple[str, str], ...] = ()
 
 
 # ---------------------------------------------------------------------------------------------
@@ -221,10 +264,12 @@ def _as_float_params(p: Mapping) -> tuple[dict, int]:
     return out, (shape[0] if shape else 1)
 
 
-def _cs_derivative(fun, p: dict, name: str) -> list[np.ndarray]:
-    """Complex-step derivative of every array returned by ``fun(p)`` w.r.t. ``p[name]``."""
+def _cs_derivative(fun, p: dict, name: str, h=None) -> list[np.ndarray]:
+    """Complex-step derivative of every array returned by ``fun(p)`` w.r.t. ``p[name]``
+    (imaginary step ``h``, default ``_CS_STEP`` relative)."""
     base = np.atleast_1d(p[name])
-    h = _CS_STEP * np.where(base == 0, 1.0, np.abs(base))
+    if h is None:
+        h = _CS_STEP * np.where(base == 0, 1.0, np.abs(base))
     pc = {k: np.asarray(v, dtype=complex) for k, v in p.items()}
     pc[name] = base + 1j * h
     res = []
@@ -232,6 +277,34 @@ def _cs_derivative(fun, p: dict, name: str) -> list[np.ndarray]:
         o = np.asarray(o)
         res.append(np.imag(o) / h.reshape((-1,) + (1,) * (o.ndim - 1)))
     return res
+
+
+def _cs_fd_second(fun, p: dict, name_i: str, name_j: str) -> list[np.ndarray]:
+    """Second derivative ``d2/(d p_i d p_j)`` of every array returned by ``fun(p)``.
+
+    Fourth-order central difference in ``p_j`` (step ``_FD_STEP`` relative, the four stencil
+    points stacked on the batch axis: one call of ``fun``) of the complex-step derivative in
+    ``p_i``. Truncation ~ ``h^4`` (~1e-12 relative for the power laws of the assembly, nil for
+    polynomials of degree <= 5, e.g. everything linear in a mass, ``E``, ``I`` or ``rho``),
+    round-off ~ ``eps / h``. An array that does not depend on ``p_j`` through ``d/dp_i``
+    (a bridge matrix and a vehicle mass, say) gets exactly zero: the four complex-step
+    derivatives are then bit-identical.
+    """
+    b = max(np.size(v) for v in p.values())
+    base = {k: np.broadcast_to(np.atleast_1d(v), (b,)) for k, v in p.items()}
+    xj = base[name_j]
+    h = _FD_STEP * np.where(xj == 0, 1.0, np.abs(xj))  # (b,)
+    p4 = {k: np.tile(v, 4) for k, v in base.items()}
+    p4[name_j] = (xj[None, :] + _FD_STENCIL[:, None] * h[None, :]).ravel()
+    xi = base[name_i]  # one imaginary step for all stencil points (also when i == j)
+    hc = np.tile(_CS_STEP * np.where(xi == 0, 1.0, np.abs(xi)), 4)
+    out = []
+    for d in _cs_derivative(fun, p4, name_i, hc):
+        d = np.broadcast_to(d, (4 * b,) + d.shape[1:]).reshape((4, b) + d.shape[1:])
+        # differences first: identical stencil values give exactly zero
+        out.append(((d[3] - d[0]) + 8.0 * (d[1] - d[2]))
+                   / (12.0 * h.reshape((-1,) + (1,) * (d.ndim - 2))))
+    return out
 
 
 def _vehicle_matrices(vehicle: Vehicle, p: Mapping) -> list[np.ndarray]:
@@ -285,6 +358,12 @@ class _Assembly:
                 f"sensitivities: {name!r} moves the contact points (axle offsets); not supported "
                 "by the DDM, use finite differences")
         return d
+
+    def second_derivative(self, name_i: str, name_j: str) -> list[np.ndarray]:
+        """``d2/(d name_i d name_j)`` of :meth:`assemble` (:func:`_cs_fd_second`)."""
+        for n_ in (name_i, name_j):
+            self.derivative(n_)  # the same checks (shapes, contact points) as first order
+        return _cs_fd_second(self.assemble, self.p, name_i, name_j)
 
 
 def _last(A):
@@ -598,16 +677,27 @@ class _System:
             w.exf[0, i] = self.k[i] * g[2][i] + self.c[i] * g[3][i]
         return bool(self.F), "G", bool(self.nc)
 
-    def pseudo(self, Dw: _Work, w: _Work, dA, g):
-        """DDM pseudo-load ``dF - dM a - dC v - dK u`` at a node, from the primal state ``w``,
-        into ``Dw``'s load buffers; -> flags as loads()."""
+    def pseudo(self, Dw: _Work, w: _Work, dA, g, explicit: bool = True):
+        """DDM pseudo-load ``dF - dM a - dC v - dK u`` at a node into ``Dw``'s load buffers;
+        -> flags as :meth:`loads`.
+
+        ``dA``: assembly derivatives stacked over ``D`` directions (:meth:`derivatives`);
+        ``w``: the state they multiply, one (``D = 1``, the primal, broadcast) or ``D``
+        directions. In the tyre force ``f = k s + c s'`` the explicit term is
+        ``dk s + dc s'`` with ``s = y_a - Phi^T q + r``, ``s' = y_a' - Phi^T q' - Psi^T q + v r'``.
+        ``explicit=False`` gives the bilinear cross terms of the second-order recursion,
+        ``-dM da - dC dv - dK du`` and ``dk ds + dc ds'``: no loads ``dG``, ``dP`` and no road
+        (``r`` does not depend on the parameters). ``w`` may be ``Dw`` itself (its state
+        arrays are only read, its load and scratch buffers only written).
+        """
         nc, dofs = self.nc, self.dofs
+        one = w.q.shape[0] == 1
         exq = dA["bridge"]
         if exq:
             np.multiply(dA["nMb"], w.qdd, out=Dw.exq)
             Dw.exq += np.multiply(dA["nCb"], w.qd, out=Dw.tq)
             Dw.exq += np.multiply(dA["nKb"], w.q, out=Dw.tq)
-        if self.F:
+        if self.F and explicit and dA["force"]:
             for i, phi_f in enumerate(g[1]):
                 bp = (phi_f[:, None] if phi_f.ndim == 1 else phi_f) * dA["P"][:, i, None]
                 if exq:
@@ -617,36 +707,280 @@ class _System:
                     exq = True
         exy = dA["vehicle"]
         if exy:
-            Dw.exy[...] = dA["G"]
+            if explicit:
+                Dw.exy[...] = dA["G"]
+            else:
+                Dw.exy[...] = 0.0
+            spec = "kijb,jb->kib" if one else "kijb,kjb->kib"
             for key, z in (("Mv", w.ydd), ("Cv", w.yd), ("Kv", w.y)):
-                Dw.exy -= np.einsum("kijb,jb->kib", dA[key], z[0], out=Dw.ty)
-        if nc:
+                Dw.exy -= np.einsum(spec, dA[key], z[0] if one else z, out=Dw.ty)
+        exf = bool(nc) and dA["tyre"]
+        if exf:
             W = g[0]
             Pq = _proj(W, w.q, w.Pu)
             Pqd = _proj(W[:nc], w.qd, w.Pv)
             for i, d in enumerate(dofs):
-                s = w.y[0, d] - Pq[0, i] + g[2][i]
-                sd = w.yd[0, d] - Pqd[0, i] - Pq[0, nc + i] + g[3][i]
+                s = w.y[:, d] - Pq[:, i]
+                sd = w.yd[:, d] - Pqd[:, i] - Pq[:, nc + i]
+                if explicit:
+                    s += g[2][i]
+                    sd += g[3][i]
                 np.multiply(dA["k"][:, i], s, out=Dw.exf[:, i])
                 Dw.exf[:, i] += dA["c"][:, i] * sd
-        return exq, exy, bool(nc)
+        return exq, exy, exf
+
+    def pseudo2(self, D2w: _Work, Xw: _Work, Dw: _Work, w: _Work, d2, g):
+        """Second-order pseudo-load for the pairs ``(i_p, j_p)`` into ``D2w``'s load buffers::
+
+            d2F - d2M a - d2C v - d2K u                               (explicit, primal w)
+              - dM_i da_j - dC_i dv_j - dK_i du_j - (same with i <-> j)  (cross, first order)
+
+        and, in the tyre force, ``d2k s + d2c s' + dk_i ds_j + dc_i ds'_j + (i <-> j)``.
+        The first-order states are gathered into ``Xw`` (``2 P`` directions: ``j`` then
+        ``i``) against the first derivatives ``dA_i`` then ``dA_j`` (``d2["cross"]``); the
+        halves are summed. -> flags as :meth:`loads`.
+        """
+        J2 = d2["J2"]
+        for name in ("q", "qd", "qdd", "y", "yd", "ydd"):
+            np.take(getattr(Dw, name), J2, axis=0, out=getattr(Xw, name), mode="clip")
+        fx = self.pseudo(Xw, Xw, d2["cross"], g, explicit=False)
+        fe = (self.pseudo(D2w, w, d2["d2A"], g) if d2["d2A"]["any"]
+              else (False, False, False))
+        P = D2w.q.shape[0]
+        for on_x, on_e, (a, x) in zip(fx, fe, ((D2w.exq, Xw.exq), (D2w.exy, Xw.exy),
+                                              (D2w.exf, Xw.exf)), strict=True):
+            if on_x:
+                if on_e:
+                    a += x[:P]
+                else:
+                    np.copyto(a, x[:P])
+                a += x[P:]
+        return tuple(bool(a or b) for a, b in zip(fx, fe, strict=True))
 
     def derivatives(self, names):
         """Assembly derivatives stacked over the parameters, batch-last: dict of arrays."""
-        ders = [self.asm.derivative(nm_) for nm_ in names]
+        return _stack_derivatives([self.asm.derivative(nm_) for nm_ in names])
 
-        def stack(i):
-            lead = max(d[i].shape[0] for d in ders)
-            return np.stack([_last(np.broadcast_to(d[i], (lead,) + d[i].shape[1:]))
-                             for d in ders])
+    def second_derivatives(self, pairs, names, dA):
+        """Everything :meth:`pseudo2` needs for ``pairs`` of indices into ``names``: the
+        assembly second derivatives ``d2A`` stacked over the pairs and the first derivatives
+        re-stacked for the cross terms (``dA[i_p]`` then ``dA[j_p]``, against the first-order
+        states ``j_p`` then ``i_p``, ``J2``)."""
+        I = np.array([i for i, _ in pairs], dtype=np.intp)
+        J = np.array([j for _, j in pairs], dtype=np.intp)
+        d2A = _stack_derivatives([self.asm.second_derivative(names[i], names[j])
+                                  for i, j in pairs])
+        I2 = np.concatenate([I, J])
+        cross = {key: (val[I2] if isinstance(val, np.ndarray) else val)
+                 for key, val in dA.items()}
+        return {"d2A": d2A, "cross": cross, "J2": np.concatenate([J, I])}
 
-        keys = ("Mb", "Cb", "Kb", "Mv", "Cv", "Kv", "G", "k", "c", "P")
-        dA = {key: stack(i) for i, key in enumerate(keys)}
-        for key in ("Mb", "Cb", "Kb"):
-            dA["n" + key] = -dA[key]
-        dA["bridge"] = bool(np.any(dA["Mb"]) or np.any(dA["Cb"]) or np.any(dA["Kb"]))
-        dA["vehicle"] = bool(any(np.any(dA[key]) for key in ("Mv", "Cv", "Kv", "G")))
-        return dA
+
+_DERIV_KEYS = ("Mb", "Cb", "Kb", "Mv", "Cv", "Kv", "G", "k", "c", "P")
+
+
+def _stack_derivatives(ders):
+    """Assembly derivatives (lists as :meth:`_Assembly.assemble` minus the offsets) stacked
+    over the directions, batch-last, with the flags of the blocks that are not zero."""
+    def stack(i):
+        lead = max(d[i].shape[0] for d in ders)
+        return np.stack([_last(np.broadcast_to(d[i], (lead,) + d[i].shape[1:]))
+                         for d in ders])
+
+    dA = {key: stack(i) for i, key in enumerate(_DERIV_KEYS)}
+    for key in ("Mb", "Cb", "Kb"):
+        dA["n" + key] = -dA[key]
+    dA["bridge"] = bool(np.any(dA["Mb"]) or np.any(dA["Cb"]) or np.any(dA["Kb"]))
+    dA["vehicle"] = bool(any(np.any(dA[key]) for key in ("Mv", "Cv", "Kv", "G")))
+    dA["tyre"] = bool(np.any(dA["k"]) or np.any(dA["c"]))
+    dA["force"] = bool(np.any(dA["P"]))
+    dA["any"] = dA["bridge"] or dA["vehicle"] or dA["tyre"] or dA["force"]
+    return dA
+
+
+# ---------------------------------------------------------------------------------------------
+# dense kernel for small batches
+# ---------------------------------------------------------------------------------------------
+def _per(a, B: int) -> np.ndarray:
+    """Batch axis last (length 1 or ``B``) -> first, broadcast to ``B``."""
+    a = np.asarray(a)
+    return np.moveaxis(np.broadcast_to(a, a.shape[:-1] + (B,)), -1, 0)
+
+
+class _Dense:
+    """The same Newmark step with the assembled ``(N, N)`` matrices, ``N = n_modes + n_dof``,
+    for a few samples (batch first) and a shared geometry.
+
+    With ``B`` small, the block elimination's cost is the Python overhead of its many small
+    operations, paid again for every DDM level. Here the response and all DDM directions are
+    one stacked state ``Z = [u | v | a]`` of shape ``(B, 1 + K + P, 3N)``, and predictor,
+    effective solve and corrector are folded, per node, into one ``(3N, 3N)`` matrix::
+
+        a' = A_k^-1 (F_k - K_k u - (C_k + dt K_k) v - (c2 C_k + c1 K_k) a),
+        A_k = M + gamma dt C_k + beta dt^2 K_k,
+        [u', v', a'] = [u + dt v + c1 a + beta dt^2 a', v + c2 a + gamma dt a', a']
+
+    (``c1 = (1/2 - beta) dt^2``, ``c2 = (1 - gamma) dt``; Eqs A.1-A.2 and the acceleration
+    form in the module docstring), so ``Z' = Z T_k + e_k`` for every level at once
+    (``e_k``: the load, level 0 only). The DDM levels then add their pseudo-loads in order,
+    ``Q A_k^-T [beta dt^2 | gamma dt | 1]``. The matrices of ``blk`` nodes are built and
+    inverted together. Initial state and re-equilibrations are the block path's
+    (:func:`_integrate`), the state copied in and out. Same numbers as the block elimination
+    to round-off (tests).
+    """
+
+    blk = 128
+
+    def __init__(self, S: _System, dA, d2, pairs, B: int):
+        self.S, self.B = S, B
+        nm, n, nc = S.nm, S.n, S.nc
+        self.N = N = nm + n
+        self.K = 0 if dA is None else dA["G"].shape[0]
+        self.P = len(pairs)
+        I = np.eye(N)
+        dt, c1, c2 = S.dt, S.c1, S.c2
+        self.T = np.block([[I, 0 * I, 0 * I], [dt * I, I, 0 * I], [c1 * I, c2 * I, 0 * I]])
+        self.Cr = np.concatenate([S.bdt2 * I, S.gdt * I, I], axis=1)  # (N, 3N)
+
+        def blockdiag(b_diag, v_mat):  # (.., nm, b), (.., n, n, b) -> (B, .., N, N)
+            bd, vm = _per(b_diag, B), _per(v_mat, B)
+            out = np.zeros(bd.shape[:-1] + (N, N))
+            out[..., np.arange(nm), np.arange(nm)] = bd
+            out[..., nm:, nm:] = vm
+            return out
+
+        self._bd = blockdiag
+        self.M = blockdiag(S.Mb, S.Mv)
+        self.C0 = blockdiag(S.Cb, S.Cv)
+        self.K0 = blockdiag(S.Kb, S.Kv)
+        self.G = np.zeros((B, N))
+        self.G[:, nm:] = _per(S.G, B)
+        self.k, self.c = _per(S.k, B), _per(S.c, B)  # (B, nc)
+        self.Pf = _per(S.P, B)  # (B, nf)
+        self.E = np.zeros((nc, N))  # tyre DOF selectors e_a
+        for i, d in enumerate(S.dofs):
+            self.E[i, nm + d] = 1.0
+        self.d1 = self._derivs(dA) if self.K else None
+        if self.P:
+            self.d2, self.dc = self._derivs(d2["d2A"]), self._derivs(d2["cross"])
+            self.J2 = 1 + d2["J2"]  # rows of the first-order directions in Z
+        self._k0 = -(1 << 62)  # no block yet
+
+    def _derivs(self, dA):
+        """Dense derivative arrays, direction-major: ``D = [dK | dC | dM]`` (B, D, N, 3N)
+        (``-D z`` is ``-dK u - dC v - dM a``), loads ``G = [0; dG]`` (B, D, N), ``P``
+        (B, D, nf), tyre ``kc = [dk | dc]`` (B, D, 2 nc)."""
+        B, bd = self.B, self._bd
+        D = np.concatenate([bd(dA["Kb"], dA["Kv"]), bd(dA["Cb"], dA["Cv"]),
+                            bd(dA["Mb"], dA["Mv"])], axis=-1)
+        G = np.zeros((B, dA["G"].shape[0], self.N))
+        G[:, :, self.S.nm:] = _per(dA["G"], B)
+        kc = np.concatenate([_per(dA["k"], B), _per(dA["c"], B)], axis=-1)
+        return {"D": D, "G": G, "P": _per(dA["P"], B), "kc": kc, "tyre": dA["tyre"],
+                "force": dA["force"], "any": dA["any"]}
+
+    def _block(self, k0: int):
+        """Matrices of the nodes ``k0 .. k0 + blk - 1`` (arrival side, Eqs 5.42-5.43)::
+
+            C_k = C_0 + sum_a c_a b_a b_a^T,   K_k = K_0 + sum_a b_a (k_a b_a - c_a p_a)^T,
+            F_k = [Phi_f^T P; G] - sum_a b_a (k_a r_a + c_a v r_a')
+
+        with ``b_a = [-phi_a; e_a]`` and ``p_a = [v phi_a'; 0]`` (tyre deflection
+        ``s_a = b_a^T z + r_a``, rate ``s_a' = b_a^T z' - p_a^T z + v r_a'``).
+        """
+        S, N, nm, nc = self.S, self.N, self.S.nm, self.S.nc
+        sl = slice(k0, k0 + self.blk)
+        W, Phi_f, r, rs = (a[sl] for a in S.geo._arrive[:4])
+        m = W.shape[0]
+        Bv = np.zeros((m, nc, N))
+        Bv[:, :, :nm] = -W[:, :nc]
+        Bv += self.E
+        Pv = np.zeros((m, nc, N))
+        Pv[:, :, :nm] = W[:, nc:]
+        r, rs = r[..., 0], rs[..., 0]  # (m, nc)
+        C = self.C0 + np.einsum("bA,mAi,mAj->mbij", self.c, Bv, Bv)
+        K = (self.K0 + np.einsum("mAi,bA,mAj->mbij", Bv, self.k, Bv)
+             - np.einsum("mAi,bA,mAj->mbij", Bv, self.c, Pv))
+        F = (self.G - np.einsum("mAi,bA,mA->mbi", Bv, self.k, r)
+             - np.einsum("mAi,bA,mA->mbi", Bv, self.c, rs))
+        if S.F:
+            F[..., :nm] += np.einsum("mfj,bf->mbj", Phi_f, self.Pf)
+        AiT = np.swapaxes(np.linalg.inv(self.M + S.gdt * C + S.bdt2 * K), -1, -2)
+        tr = lambda X: np.swapaxes(X, -1, -2)  # noqa: E731
+        H = -np.concatenate([tr(K), tr(C + S.dt * K), tr(S.c2 * C + S.c1 * K)], axis=-2)
+        self._AiCr = AiT @ self.Cr  # (m, B, N, 3N): pseudo-load -> state increment
+        self._T = self.T + (H @ AiT) @ self.Cr  # (m, B, 3N, 3N)
+        self._e = ((F[..., None, :] @ AiT) @ self.Cr)[..., 0, :]  # (m, B, 3N)
+        Sk = np.zeros((m, 3 * N, 2 * nc))  # [u; v; a] -> [s - r, s' - v r']
+        Sk[:, :N, :nc] = tr(Bv)
+        Sk[:, :N, nc:] = -tr(Pv)
+        Sk[:, N:2 * N, nc:] = tr(Bv)
+        self._Sk, self._rr = Sk, np.concatenate([r, rs], axis=-1)[:, None, None, :]
+        self._BB = np.concatenate([Bv, Bv], axis=1)  # (m, 2 nc, N)
+        self._Phi_f = Phi_f
+        self._k0 = k0
+
+    def _pseudo(self, d, z, i, sv=None):
+        """``-D z - [dk | dc] [s | s'] [b; b]`` (B, D, N) for states ``z`` (B, D or 1, 3N);
+        ``sv`` the tyre terms (primal, with the road) or from ``z`` (cross terms)."""
+        Q = -(d["D"] @ z[..., None])[..., 0]
+        if d["tyre"]:
+            if sv is None:
+                sv = z @ self._Sk[i]
+            Q -= (d["kc"] * sv) @ self._BB[i]
+        return Q
+
+    def _loads(self, d, i):
+        """Explicit loads ``[Phi_f^T dP; dG]`` of the derivative set ``d`` at block node i."""
+        if not (self.S.F and d["force"]):
+            return d["G"]
+        out = d["G"].copy()
+        out[..., :self.S.nm] += np.einsum("fj,bdf->bdj", self._Phi_f[i], d["P"])
+        return out
+
+    def step(self, k1: int, Z: np.ndarray) -> np.ndarray:
+        """One Newmark step of all levels, ``Z`` (B, 1 + K + P, 3N) -> the new ``Z``;
+        also the primal tyre forces ``(B, nc)`` at ``t_{k+1}``."""
+        K, P, nc = self.K, self.P, self.S.nc
+        if not self._k0 <= k1 < self._k0 + self.blk:
+            self._block(k1)
+        i = k1 - self._k0
+        Zn = Z @ self._T[i]  # every level, without its pseudo-load
+        Zn[:, 0] += self._e[i]
+        sv = Zn[:, :1] @ self._Sk[i] + self._rr[i]  # primal [s | s'] (B, 1, 2 nc)
+        if K:  # first order: dF - dM a - dC v - dK u (Eqs A.8-A.11 re-derived)
+            Q1 = self._loads(self.d1, i) + self._pseudo(self.d1, Zn[:, :1], i, sv)
+            Zn[:, 1:1 + K] += Q1 @ self._AiCr[i]
+        if P:  # second order: cross terms of the first-order states, then d2F - d2M a - ...
+            Qc = self._pseudo(self.dc, Zn[:, self.J2], i)
+            Q2 = Qc[:, :P] + Qc[:, P:]
+            if self.d2["any"]:
+                Q2 += self._loads(self.d2, i) + self._pseudo(self.d2, Zn[:, :1], i, sv)
+            Zn[:, 1 + K:] += Q2 @ self._AiCr[i]
+        f = self.k * sv[:, 0, :nc] + self.c * sv[:, 0, nc:]
+        return Zn, f
+
+    # -- state transfer to and from the block path's work arrays --------------------------
+    def levels(self, ws):
+        """``(work, rows of Z)`` of each level present."""
+        K = self.K
+        rows = [slice(0, 1), slice(1, 1 + K), slice(1 + K, 1 + K + self.P)]
+        return [(w, r) for w, r in zip(ws, rows, strict=True) if w is not None]
+
+    def fields(self, w):
+        nm, N = self.S.nm, self.N
+        return ((w.q, 0, nm), (w.y, nm, N), (w.qd, N, N + nm), (w.yd, N + nm, 2 * N),
+                (w.qdd, 2 * N, 2 * N + nm), (w.ydd, 2 * N + nm, 3 * N))
+
+    def load(self, ws, Z):
+        for w, r in self.levels(ws):
+            for a, lo, hi in self.fields(w):
+                Z[:, r, lo:hi] = a.transpose(2, 0, 1)
+
+    def store(self, ws, Z):
+        for w, r in self.levels(ws):
+            for a, lo, hi in self.fields(w):
+                a[...] = Z[:, r, lo:hi].transpose(1, 2, 0)
 
 
 # ---------------------------------------------------------------------------------------------
@@ -654,8 +988,9 @@ class _System:
 # ---------------------------------------------------------------------------------------------
 def simulate(beam, p: Mapping, vehicle: Vehicle, v: float, x: float, t: np.ndarray,
              road=None, sensitivities: Sequence[str] | None = None, beta: float = 0.25,
-             gamma: float = 0.5, *, n_threads: int | None = None,
-             histories: bool = True) -> CoupledResult:
+             gamma: float = 0.5, *, second_order: bool | Sequence[tuple[str, str]] = False,
+             n_threads: int | None = None, histories: bool = True,
+             kernel: str = "auto") -> CoupledResult:
     """Coupled vehicle-bridge response by Newmark-beta, vectorised over a sample batch.
 
     Parameters
@@ -670,17 +1005,27 @@ def simulate(beam, p: Mapping, vehicle: Vehicle, v: float, x: float, t: np.ndarr
     road : ``None`` (smooth) or a profile with ``elevation(x)`` and ``slope(x)`` (upward).
     sensitivities : parameter names for exact derivatives of the deflection (DDM).
     beta, gamma : Newmark parameters (Eqs A.1-A.2); default average acceleration.
+    second_order : exact second derivatives of the deflection (second-order DDM, see the
+        module docstring): ``True`` for the full symmetric block over ``sensitivities``
+        (``d2_deflection (batch, k, k, nt)``), or a sequence of name pairs ``(a, b)``, both in
+        ``sensitivities`` (``d2_deflection (batch, n_pairs, nt)``, in the order given; mixed
+        random x interval pairs ``(rho, m1)`` etc. are what RIMM/RIPM need, Eq 4.4).
     n_threads : threads, one per batch chunk of at least 2,048 samples (default: up to 2);
         samples are independent, so the split does not change the results.
     histories : keep ``contact_force`` and ``vehicle``; ``False`` returns them as ``None``
         (a quarter car's histories are 3x the deflection's memory: at 10,000 samples and
         8,001 steps 1.9 GB, about a quarter of the run time in first-touch page faults).
+    kernel : ``"block"`` (block elimination, vectorised over the batch), ``"dense"`` (the
+        assembled matrices, for a few samples with a common geometry: single runs with
+        sensitivities are ~10x faster) or ``"auto"`` (dense for batch chunks of at most 8
+        samples with a common geometry). Both give the same numbers to round-off.
 
     Returns
     -------
     CoupledResult
         ``deflection (batch, nt)``, ``contact_force (batch, n_axles, nt)``,
-        ``vehicle (batch, n_dof, nt)``, ``d_deflection (batch, k, nt)`` or ``None``.
+        ``vehicle (batch, n_dof, nt)``, ``d_deflection (batch, k, nt)`` or ``None``,
+        ``d2_deflection`` (shape above) or ``None``.
     """
     basis = as_basis(beam)
     t = np.asarray(t, dtype=float)
@@ -701,13 +1046,18 @@ def simulate(beam, p: Mapping, vehicle: Vehicle, v: float, x: float, t: np.ndarr
     for n_ in names:
         if n_ not in pf:
             raise KeyError(f"sensitivities: unknown parameter {n_!r}; available: {tuple(pf)}")
+    if kernel not in ("auto", "block", "dense"):
+        raise ValueError(f"kernel: must be 'auto', 'block' or 'dense', got {kernel!r}")
+    full = second_order is True
+    pairs = _pairs(second_order, names)
 
     probe = _Assembly(basis, vehicle, {k: np.atleast_1d(a)[:1] for k, a in pf.items()})
-    na, n, K, nt = probe.n_axles, vehicle.n_dof, len(names), t.size
+    na, n, K, nt, P = probe.n_axles, vehicle.n_dof, len(names), t.size, len(pairs)
     for n_ in names:  # fail early, before any integration
         probe.derivative(n_)
     outs = (np.zeros((nt, nb)), np.zeros((nt, na, nb)) if histories else None,
-            np.zeros((nt, n, nb)) if histories else None, np.zeros((nt, K, nb)) if K else None)
+            np.zeros((nt, n, nb)) if histories else None, np.zeros((nt, K, nb)) if K else None,
+            np.zeros((nt, P, nb)) if P else None)
 
     if n_threads is None:
         n_threads = min(2, os.cpu_count() or 1)
@@ -718,8 +1068,8 @@ def simulate(beam, p: Mapping, vehicle: Vehicle, v: float, x: float, t: np.ndarr
         lo, hi = int(edges[i]), int(edges[i + 1])
         pc = {k: (a[lo:hi] if a.ndim and a.shape[0] == nb and nb > 1 else a)
               for k, a in pf.items()}
-        _integrate(basis, pc, vehicle, float(v), float(x), t, road, names, beta, gamma,
-                   [None if o is None else o[..., lo:hi] for o in outs], hi - lo)
+        _integrate(basis, pc, vehicle, float(v), float(x), t, road, names, pairs, beta, gamma,
+                   [None if o is None else o[..., lo:hi] for o in outs], hi - lo, kernel)
 
     if n_chunks == 1:
         run(0)
@@ -727,17 +1077,54 @@ def simulate(beam, p: Mapping, vehicle: Vehicle, v: float, x: float, t: np.ndarr
         with ThreadPoolExecutor(n_chunks) as ex:
             for fut in [ex.submit(run, i) for i in range(n_chunks)]:
                 fut.result()
-    w, fc, yv, dw = outs
+    w, fc, yv, dw, d2w = outs
+    if d2w is not None:
+        d2w = d2w.transpose(2, 1, 0)  # (batch, P, nt)
+        if full:  # mirror the upper triangle into the symmetric (batch, k, k, nt) block
+            H = np.empty((nb, K, K, nt))
+            for q, (i, j) in enumerate(pairs):
+                H[:, i, j] = H[:, j, i] = d2w[:, q]
+            d2w = H
     return CoupledResult(t=t, deflection=w.T,
                          contact_force=None if fc is None else fc.transpose(2, 1, 0),
                          vehicle=None if yv is None else yv.transpose(2, 1, 0),
                          d_deflection=None if dw is None else dw.transpose(2, 1, 0),
-                         sensitivities=names)
+                         sensitivities=names, d2_deflection=d2w,
+                         pairs=tuple((names[i], names[j]) for i, j in pairs))
 
 
-def _integrate(basis, p, vehicle, v, x, t, road, names, beta, gamma, outs, nb):
-    """Newmark time stepping of one batch chunk; writes the time-major ``outs`` in place."""
-    out_w, out_f, out_y, out_d = outs
+def _pairs(second_order, names) -> list[tuple[int, int]]:
+    """Index pairs into ``names`` for ``second_order`` (``True``: the upper triangle)."""
+    if second_order is False or second_order is None:
+        return []
+    if second_order is True:
+        if not names:
+            raise ValueError("second_order: needs sensitivities (the first-order DDM)")
+        return [(i, j) for i in range(len(names)) for j in range(i, len(names))]
+    if isinstance(second_order, str):
+        raise TypeError("second_order: expected True or a sequence of (name, name) pairs")
+    out = []
+    for pr in second_order:
+        if isinstance(pr, str) or len(pr) != 2:
+            raise TypeError(f"second_order: each entry must be a (name, name) pair, got {pr!r}")
+        for n_ in pr:
+            if n_ not in names:
+                raise KeyError(f"second_order: {n_!r} is not in sensitivities {names}; the "
+                               "second-order DDM needs its first-order DDM")
+        out.append((names.index(pr[0]), names.index(pr[1])))
+    return out
+
+
+def _integrate(basis, p, vehicle, v, x, t, road, names, pairs, beta, gamma, outs, nb,
+               kernel="auto"):
+    """Newmark time stepping of one batch chunk; writes the time-major ``outs`` in place.
+
+    Three levels share every node's effective matrix (Schur complement): the response, the
+    first-order DDM (``names``) and the second-order DDM (``pairs`` of indices into
+    ``names``); each level's pseudo-load needs the levels below at the same node, so they are
+    advanced in that order.
+    """
+    out_w, out_f, out_y, out_d, out_d2 = outs
     S = _System(basis, vehicle, p, v, t, road, beta, gamma)
     geo, step, mass = S.geo, S.step, S.mass
     T, F, n, nm, nc = S.T, S.F, S.n, S.nm, S.nc
@@ -777,7 +1164,7 @@ def _integrate(basis, p, vehicle, v, x, t, road, names, beta, gamma, outs, nb):
     w.accept()
     record(0, w, g0[4])
 
-    K = len(names)
+    K, P = len(names), len(pairs)
     if K:  # d y_0 = K_st^-1 (dG - E dk r_0 - dK_st y_0); the bridge stays at rest (dq_0 = 0)
         dA = S.derivatives(names)
         Dw = _Work(K, nm, n, nc, nb)
@@ -789,6 +1176,47 @@ def _integrate(basis, p, vehicle, v, x, t, road, names, beta, gamma, outs, nb):
         Dw.at_state()
         S.solve(Dw, mass, None, g0, *S.pseudo(Dw, w, dA, g0))
         Dw.accept()
+    if P:  # d2 y_0 = K_st^-1 (d2G - E d2k r_0 - d2K_st y_0 - dK_st,i dy_j - dK_st,j dy_i)
+        d2 = S.second_derivatives(pairs, names, dA)
+        d2A, cr, J2 = d2["d2A"], d2["cross"], d2["J2"]
+        D2w, Xw = _Work(P, nm, n, nc, nb), _Work(2 * P, nm, n, nc, nb)
+        if n:
+            yj = Dw.y[J2]  # (2P, n, B): dy_j then dy_i, against dK_st,i then dK_st,j
+            rhs = (d2A["G"] - np.einsum("kijb,jb->kib", d2A["Kv"], w.y[0])
+                   + np.zeros((P, n, nb)))
+            cx = -np.einsum("kijb,kjb->kib", cr["Kv"], yj)
+            for i, d in enumerate(S.dofs):
+                rhs[:, d] -= d2A["k"][:, i] * (w.y[0, d] + g0[2][i])
+                cx[:, d] -= cr["k"][:, i] * yj[:, d]
+            rhs += cx[:P] + cx[P:]
+            D2w.y[...] = np.einsum("ijb,kjb->kib", Ksti, rhs)
+        D2w.at_state()
+        S.solve(D2w, mass, None, g0, *S.pseudo2(D2w, Xw, Dw, w, d2, g0))
+        D2w.accept()
+
+    def reequilibrate(k1):  # an axle at an abutment: accelerations with the system at t_k^+
+        gd = geo.at(k1, depart=True)
+        w.at_state()
+        S.solve(w, mass, None, gd, *S.loads(w, gd))
+        w.accept()
+        if K:
+            Dw.at_state()
+            S.solve(Dw, mass, None, gd, *S.pseudo(Dw, w, dA, gd))
+            Dw.accept()
+        if P:
+            D2w.at_state()
+            S.solve(D2w, mass, None, gd, *S.pseudo2(D2w, Xw, Dw, w, d2, gd))
+            D2w.accept()
+
+    if kernel == "dense" or (kernel == "auto" and nb <= _DENSE_MAX):
+        if not geo.shared:
+            if kernel == "dense":
+                raise ValueError("kernel='dense' needs a geometry common to the batch "
+                                 "(span, axle offsets)")
+        else:
+            return _integrate_dense(S, (w, Dw if K else None, D2w if P else None),
+                                    dA if K else None, d2 if P else None, pairs, phix, outs,
+                                    nb, reequilibrate)
 
     blk, Sblk = 128, None  # shared geometry: Schur complements for blocks of nodes
 
@@ -813,12 +1241,40 @@ def _integrate(basis, p, vehicle, v, x, t, road, names, beta, gamma, outs, nb):
             S.solve(Dw, step, Si, g, *S.pseudo(Dw, w, dA, g))
             Dw.correct(bdt2, gdt)
             deflection(Dw.q, out_d[k1])
-        if geo.is_jump(k1):  # an axle at an abutment: re-equilibrate with the system at t_k^+
-            gd = geo.at(k1, depart=True)
-            w.at_state()
-            S.solve(w, mass, None, gd, *S.loads(w, gd))
-            w.accept()
-            if K:
-                Dw.at_state()
-                S.solve(Dw, mass, None, gd, *S.pseudo(Dw, w, dA, gd))
-                Dw.accept()
+        if P:  # pseudo-load d2F - d2M a - ... - dM_i da_j - ... at t_{k+1}
+            D2w.predict(dt, c1, c2)
+            S.solve(D2w, step, Si, g, *S.pseudo2(D2w, Xw, Dw, w, d2, g))
+            D2w.correct(bdt2, gdt)
+            deflection(D2w.q, out_d2[k1])
+        if geo.is_jump(k1):
+            reequilibrate(k1)
+
+
+def _integrate_dense(S, ws, dA, d2, pairs, phix, outs, nb, reequilibrate):
+    """The time stepping of :func:`_integrate` with the dense kernel (:class:`_Dense`)."""
+    out_w, out_f, out_y, out_d, out_d2 = outs
+    geo, nm = S.geo, S.nm
+    dn = _Dense(S, dA, d2, pairs, nb)
+    K, P = dn.K, dn.P
+    Z = np.zeros((nb, 1 + K + P, 3 * dn.N))
+    dn.load(ws, Z)
+    on_all = geo._arrive[4]
+    for k1 in range(1, geo.t.size):
+        Z, f = dn.step(k1, Z)
+        W = Z[:, :, :nm] @ phix  # (B, 1 + K + P)
+        out_w[k1] = W[:, 0]
+        if K:
+            out_d[k1] = W[:, 1:1 + K].T
+        if P:
+            out_d2[k1] = W[:, 1 + K:].T
+        if out_f is not None:
+            on = on_all[k1]
+            for i, a in enumerate(S.T):
+                np.multiply(f[:, i], on[a], out=out_f[k1, a])
+            for i, a in enumerate(S.F):
+                np.multiply(S.P[i], on[a], out=out_f[k1, a])
+            out_y[k1] = Z[:, 0, nm:dn.N].T
+        if geo.is_jump(k1):
+            dn.store(ws, Z)
+            reequilibrate(k1)
+            dn.load(ws, Z)

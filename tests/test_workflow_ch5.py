@@ -1,0 +1,244 @@
+"""The Chapter 5 workflow end to end, on config/quick.yaml (SPEC.md: outputs, caching), and the
+exact merge of HSM shards.
+
+Every run uses ``python -m snakemake --snakefile <repo>/Snakefile --directory <tmp>
+--configfile <tmp>/cfg.yaml`` so nothing is written into the repository.
+"""
+
+import csv
+import re
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+import xarray as xr
+import yaml
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "workflow" / "scripts"))
+
+from test_workflow import QUICK, REPO, planned_jobs, snakemake, write_config  # noqa: E402
+
+CH5 = "results/chapter5"
+HYBRID = {"mean_lower", "mean_upper", "std_lower", "std_upper"}
+VARIABLES = {
+    "deterministic": {"deflection", "contact_force"},
+    "deterministic_decoupled": {"deflection", "contact_force"},
+    "deterministic_analytic_coupled": {"deflection", "contact_force"},
+    "ripm": HYBRID, "ripm2": HYBRID, "hsm": HYBRID,
+}
+TABLES = [f"table_5_{n}" for n in range(3, 11)]
+FIGURES = [f"fig_5_{n}" for n in range(2, 18)]
+TABLE_COLUMNS = {"table", "quantity", "time_s", "bound", "ripm", "hsm", "ripm_vs_hsm_pct",
+                 "ripm2", "thesis_ripm", "thesis_hsm", "thesis_difference_pct",
+                 "ripm_vs_thesis_pct", "hsm_vs_thesis_pct", "axles_ripm", "axles_hsm",
+                 "vbi_version", "config_sha256", "seed", "samples_hsm_outer",
+                 "samples_hsm_inner"}
+
+
+def _rows(path):
+    with open(path, newline="") as fh:
+        return list(csv.DictReader(fh))
+
+
+def _cases():
+    return yaml.safe_load(QUICK.read_text())["chapters"]["chapter5"]["cases"]
+
+
+@pytest.fixture(scope="module")
+def ch5_run(tmp_path_factory):
+    """One full ``chapter5`` run on the quick config, shared by the tests below."""
+    work = tmp_path_factory.mktemp("quick5")
+    cfg = write_config(work / "cfg.yaml")
+    r = snakemake(work, "-j2", "chapter5")
+    assert r.returncode == 0, r.stderr[-4000:]
+    return work, cfg
+
+
+@pytest.mark.slow
+def test_chapter5_end_to_end(ch5_run):
+    work, cfg = ch5_run
+    cases = cfg["chapters"]["chapter5"]["cases"]
+    for case_id, case in cases.items():
+        names = ["deterministic", "deterministic_decoupled", "deterministic_analytic_coupled",
+                 "ripm", "ripm2"] + (["hsm"] if "hsm" in case["methods"] else [])
+        for name in names:
+            path = work / CH5 / case_id / f"{name}.nc"
+            with xr.open_dataset(path, engine="netcdf4") as ds:
+                assert VARIABLES[name] <= set(ds.data_vars), (path, list(ds.data_vars))
+                assert ds["time"].attrs["units"] == "s"
+                for v in ds.data_vars.values():
+                    assert v.attrs.get("units") and v.attrs.get("long_name"), (path, v.name)
+                    assert np.all(np.isfinite(v.values)), (path, v.name)
+                for a in ("vbi_version", "method", "case", "config_sha256", "seed",
+                          "Conventions", "wall_time_s"):
+                    assert a in ds.attrs, (path, a)
+                assert ds.attrs["case"] == case_id
+                if name in ("ripm", "ripm2", "hsm"):
+                    assert np.all(ds["mean_lower"] <= ds["mean_upper"] + 1e-15)
+                    assert np.all(ds["std_lower"] <= ds["std_upper"] + 1e-15)
+                    assert np.all(ds["std_lower"] >= 0)
+                if name == "hsm":
+                    assert int(ds.attrs["samples_hsm_inner"]) == case["samples"]["hsm_inner"]
+                    assert int(ds.attrs["superposition"]) == 0  # the real nested loop
+                if name == "ripm2":
+                    assert int(ds.attrs["perturbation_order"]) == 2
+                if name == "deterministic_decoupled":
+                    assert ds.attrs["solver"] == "decoupled" and "analytic" in ds.attrs["beam"]
+        assert not list((work / CH5 / case_id).glob("hsm.shard-*"))  # temporary, removed
+    for table in TABLES:
+        rows = _rows(work / CH5 / "tables" / f"{table}.csv")
+        assert TABLE_COLUMNS <= set(rows[0]), table
+        data = [r for r in rows if r["quantity"] in ("mean", "std")]
+        assert len(data) == 14 and rows[-1]["quantity"] == "wall_time"
+        assert all(float(r["thesis_ripm"]) > 0 and float(r["ripm"]) > 0 for r in data)
+        assert all(float(r["axles_ripm"]) > 0 and float(r["hsm"]) > 0 for r in data)
+        md = (work / CH5 / "tables" / f"{table}.md").read_text()
+        assert md.startswith(f"# Table 5.{table.split('_')[-1]}:")
+        assert "| thesis RIPM" in md and rows[0]["config_sha256"] in md
+    rows = _rows(work / CH5 / "tables" / "fe_coupled_vs_analytic_decoupled.csv")
+    assert {r["case"] for r in rows} == set(cases)
+    assert all(float(r["fe_coupled_max_m"]) > 0 for r in rows)
+    rows = _rows(work / CH5 / "tables" / "ripm_first_vs_second_vs_hsm.csv")
+    assert {r["case"] for r in rows} == {c for c, v in cases.items() if v.get("times")}
+    assert (work / CH5 / "tables" / "ripm_first_vs_second_vs_hsm.md").read_text().startswith(
+        "# RIPM (first order)")
+    for fig in FIGURES:
+        png = work / CH5 / "figures" / f"{fig}.png"
+        pdf = work / CH5 / "figures" / f"{fig}.pdf"
+        assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and png.stat().st_size > 10_000
+        assert pdf.read_bytes()[:5] == b"%PDF-" and b"CreationDate" not in pdf.read_bytes()
+    errata = (work / CH5 / "ERRATA.md").read_text()
+    assert errata.startswith("# Chapter 5") and "Table 5.1 swaps" in errata
+    bench = work / "results" / "benchmarks" / "chapter5"
+    assert (bench / "table5_3.tsv").is_file() and (bench / "table5_3" / "hsm.tsv").is_file()
+
+
+@pytest.mark.slow
+def test_chapter5_tables_obey_the_model(ch5_run):
+    """What the thesis's tables violate, ours must satisfy (ERRATA.md)."""
+    work, _ = ch5_run
+
+    def col(table, quantity, key, bound=None):
+        return np.array([float(r[key]) for r in _rows(work / CH5 / "tables" / f"{table}.csv")
+                         if r["quantity"] == quantity and (bound is None or r["bound"] == bound)])
+
+    # E and I act only as EI; first-order std is linear in the COV (0.05 / 0.02)
+    np.testing.assert_allclose(col("table_5_5", "std", "ripm"), col("table_5_6", "std", "ripm"),
+                               rtol=1e-9)
+    np.testing.assert_allclose(col("table_5_8", "std", "ripm") / col("table_5_9", "std", "ripm"),
+                               2.5, rtol=1e-9)
+    # single-point load: W is proportional to m1 + m2 + m_v, so at ICR 0.2 upper/lower = 1.5
+    up, lo = col("table_5_3", "mean", "ripm", "upper"), col("table_5_3", "mean", "ripm", "lower")
+    np.testing.assert_allclose(up / lo, 1.2 / 0.8, rtol=1e-6)
+    # the thesis's values are shown under the bound they are (Table 5.4's swapped headers)
+    assert np.all(col("table_5_4", "std", "thesis_ripm", "upper")
+                  > col("table_5_4", "std", "thesis_ripm", "lower"))
+
+
+@pytest.mark.slow
+def test_chapter5_caching(ch5_run):
+    work, _ = ch5_run
+    r = snakemake(work, "-n", "chapter5")
+    assert r.returncode == 0, r.stderr[-2000:]
+    assert "Nothing to be done" in r.stdout + r.stderr, planned_jobs(r.stdout + r.stderr)
+
+    def edit(cfg):
+        cfg["chapters"]["chapter5"]["cases"]["table5_10"]["random"]["E"]["cov"] = 0.04
+
+    write_config(work / "cfg_edited.yaml", edit)
+    r = snakemake(work, "-n", "chapter5", configfile="cfg_edited.yaml")
+    assert r.returncode == 0, r.stderr[-2000:]
+    jobs = planned_jobs(r.stdout + r.stderr)
+    assert sorted(jobs) == sorted([
+        ("solve_chapter5_table5_10", ""),
+        ("chapter5_hsm", "case=table5_10"),
+        ("chapter5_table", "table=table_5_10"),
+        ("chapter5_figure", "figure=fig_5_13"),
+        ("chapter5_fe_vs_decoupled", ""),
+        ("chapter5_orders", ""),
+        ("chapter5_errata", ""),
+        ("chapter5", ""),
+    ]), jobs
+
+    def relabel(cfg):
+        cfg["chapters"]["chapter5"]["cases"]["fig5_9"]["label"] = "renamed"
+
+    write_config(work / "cfg_label.yaml", relabel)
+    r = snakemake(work, "-n", "chapter5", configfile="cfg_label.yaml")
+    jobs = planned_jobs(r.stdout + r.stderr)
+    assert not [j for j in jobs if j[0].startswith("solve_") or j[0] == "chapter5_hsm"], jobs
+    assert ("chapter5_figure", "figure=fig_5_9") in jobs
+
+
+@pytest.mark.slow
+def test_hsm_shard_merge_is_exact(tmp_path):
+    """hsm.nc from 3 shard jobs + merge equals the unsharded job's, bit for bit."""
+    target = f"{CH5}/table5_8/hsm.nc"
+    out = {}
+    for shards in (1, 3):
+        work = tmp_path / f"shards{shards}"
+        work.mkdir()
+
+        def edit(cfg, shards=shards):
+            cfg["chapters"]["chapter5"]["shards"] = shards
+
+        write_config(work / "cfg.yaml", edit)
+        r = snakemake(work, "-j2", target)
+        assert r.returncode == 0, r.stderr[-3000:]
+        jobs = {j for j, _ in planned_jobs(r.stdout + r.stderr)}
+        assert ("chapter5_hsm_merge" in jobs) == (shards > 1), jobs
+        assert not list((work / CH5 / "table5_8").glob("hsm.shard-*"))
+        with xr.open_dataset(work / target, engine="netcdf4") as ds:
+            out[shards] = ds.load()
+    for v in HYBRID:
+        np.testing.assert_array_equal(out[3][v].values, out[1][v].values)
+    assert out[3].attrs["shard"] == "merged 3" and out[1].attrs["shard"] == "0/1"
+    assert out[3].attrs["config_sha256"] == out[1].attrs["config_sha256"]
+
+
+def test_hsm_merge_checks_its_shards(half_car_case):
+    """merge(): any order gives the same result; shards of different cases are refused."""
+    import chapter5_hsm
+
+    from vbi.methods import run_method
+
+    case = dict(half_car_case, solver="coupled",
+                bridge=dict(half_car_case["bridge"], n_elements=6, n_modes=3),
+                vehicle=dict(half_car_case["vehicle"], contact="single_point"),
+                random={"E": {"cov": 0.05}}, interval={"m1": {"icr": 0.1}, "m_v": {"icr": 0.1}},
+                samples={"hsm_outer": 6, "hsm_inner": 16}, dt=0.05)
+    from vbi.config import validate_case
+
+    case = validate_case(case)
+    whole = run_method(case, "hsm", case_id="c")
+    parts = [run_method(case, "hsm", case_id="c", shard=(i, 3)) for i in range(3)]
+    merged = chapter5_hsm.merge(parts[::-1])
+    for v in HYBRID:
+        np.testing.assert_array_equal(merged[v].values, whole[v].values)
+    other = run_method(dict(case, seed=8), "hsm", case_id="c", shard=(2, 3))
+    with pytest.raises(ValueError, match="cannot be merged"):
+        chapter5_hsm.merge(parts[:2] + [other])
+    with pytest.raises(ValueError, match="are not 0..2"):
+        chapter5_hsm.merge(parts[:2])
+
+
+def test_optional_rough_case_is_valid():
+    """The commented rough-road case of each config is a valid case when uncommented."""
+    from vbi.config import validate_case
+
+    for path in (REPO / "config" / "config.yaml", QUICK):
+        text = path.read_text()
+        block = re.search(r"# BEGIN optional rough case\n(.*?)\n\s*# END optional rough case",
+                          text, re.S).group(1)
+        lines = [re.sub(r"^\s*# ", "", ln) for ln in block.splitlines()]
+        case = yaml.safe_load("\n".join(lines))["rough_axles"]
+        case = validate_case(case)
+        assert case["road"]["A_r"] > 0 and case["vehicle"]["contact"] == "axles"
+
+
+def test_quick_chapter5_has_the_default_cases():
+    default = yaml.safe_load((REPO / "config" / "config.yaml").read_text())
+    assert set(default["chapters"]["chapter5"]["cases"]) == set(_cases())
+    for c in _cases().values():
+        assert c["solver"] == "coupled" and c["bridge"]["n_elements"] >= 1
