@@ -216,7 +216,8 @@ class Model:
         k = len(names)
         if self.solver == "coupled":
             res = self._simulate(p, sensitivities=names, second_order=True, histories=False)
-            return np.broadcast_to(res.d2_deflection, (nb, k, k, self.time.size))
+            H = res.d2_deflection
+            return H if H.shape[0] == nb else np.broadcast_to(H, (nb,) + H.shape[1:])
         out = np.zeros((nb, k, k, self.time.size))
         for j, n in enumerate(names):
             base = np.broadcast_to(np.asarray(p[n], float), (nb,))

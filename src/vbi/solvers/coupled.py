@@ -839,7 +839,9 @@ class _Dense:
         self.P = len(pairs)
         I = np.eye(N)
         dt, c1, c2 = S.dt, S.c1, S.c2
-        self.T = np.block([[I, 0 * I, 0 * I], [dt * I, I, 0 * I], [c1 * I, c2 * I, 0 * I]])
+        # predictor [u~, v~, 0] = Z Pred (Eqs A.1-A.2 without the new acceleration)
+        self.Pred = np.block([[I, 0 * I, 0 * I], [dt * I, I, 0 * I],
+                              [c1 * I, c2 * I, 0 * I]])
         self.Cr = np.concatenate([S.bdt2 * I, S.gdt * I, I], axis=1)  # (N, 3N)
 
         def blockdiag(b_diag, v_mat):  # (.., nm, b), (.., n, n, b) -> (B, .., N, N)
@@ -909,7 +911,7 @@ class _Dense:
         tr = lambda X: np.swapaxes(X, -1, -2)  # noqa: E731
         H = -np.concatenate([tr(K), tr(C + S.dt * K), tr(S.c2 * C + S.c1 * K)], axis=-2)
         self._AiCr = AiT @ self.Cr  # (m, B, N, 3N): pseudo-load -> state increment
-        self._T = self.T + (H @ AiT) @ self.Cr  # (m, B, 3N, 3N)
+        self._T = self.Pred + (H @ AiT) @ self.Cr  # (m, B, 3N, 3N): T_k
         self._e = ((F[..., None, :] @ AiT) @ self.Cr)[..., 0, :]  # (m, B, 3N)
         Sk = np.zeros((m, 3 * N, 2 * nc))  # [u; v; a] -> [s - r, s' - v r']
         Sk[:, :N, :nc] = tr(Bv)
