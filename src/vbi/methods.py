@@ -23,14 +23,14 @@ IMPLEMENTED = ("deterministic", "mcsm", "rvfmm", "rvfmm2", "iam", "vertex", "lhn
 
 def random_std(case: Mapping, model) -> dict[str, float]:
     """``{name: sigma}`` from the case's ``random: {name: {cov}}`` (mean = nominal)."""
-    spec = case.get("random") or {}
-    return {k: float(v["cov"]) * abs(model.nominal[k]) for k, v in spec.items()}
+    spec = case.get("random") or {}  # sorted: the random streams follow the name order
+    return {k: float(spec[k]["cov"]) * abs(model.nominal[k]) for k in sorted(spec)}
 
 
 def interval_halfwidths(case: Mapping, model) -> dict[str, float]:
     """``{name: icr * |midpoint|}`` from the case's ``interval: {name: {icr}}``."""
-    spec = case.get("interval") or {}
-    return {k: float(v["icr"]) * abs(model.nominal[k]) for k, v in spec.items()}
+    spec = case.get("interval") or {}  # sorted, as random_std
+    return {k: float(spec[k]["icr"]) * abs(model.nominal[k]) for k in sorted(spec)}
 
 
 def _samples(case: Mapping, key: str, default: int) -> int:

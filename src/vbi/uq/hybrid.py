@@ -296,9 +296,13 @@ def hsm(model, random_std: Mapping[str, float], dy: Mapping[str, float], *,
                 bar.update(Bk.shape[0])
         mB = s1 / n_inner
         cov = (s2 - n_inner * mB[:, None] * mB[None]) / (n_inner - 1)
-        mean = C @ (B0 + mB)  # (no, nt)
-        var = np.einsum("oc,cdt,od->ot", C, cov, C)
-        std = np.sqrt(np.maximum(var, 0.0))
+        mean_B = B0 + mB
+
+        def moments(Co):  # inner mean and std of outer samples Co (n_o, n_c)
+            var = np.zeros((Co.shape[0], nt))
+            for c in range(n_c):  # c^T cov c without a (n_o, n_c, n_c, nt) temporary
+                var += Co[:, c:c + 1] * (Co @ cov[c])
+            return Co @ mean_B, np.sqrt(np.maximum(var, 0.0))
     else:  # the nested loop itself, several outer samples per model call
         nt = model.time.size
         mean = np.zeros((no, nt))
@@ -321,6 +325,19 @@ def hsm(model, random_std: Mapping[str, float], dy: Mapping[str, float], *,
         bar.close()
     info = {"n_outer": n_all, "n_inner": n_inner, "shard": shard, "outer_range": (lo_o, hi_o),
             "superposition": bool(use_fast)}
+    if use_fast:  # reduce over the outer samples in chunks: memory O(chunk * nt)
+        bounds = [np.full(nt, np.inf), np.full(nt, -np.inf)] * 2
+        kept = ([], [])
+        for o0 in range(0, no, batch_size):
+            mu, sd = moments(C[o0:o0 + batch_size])
+            for i, (q, f) in enumerate(((mu, np.minimum), (mu, np.maximum),
+                                        (sd, np.minimum), (sd, np.maximum))):
+                bounds[i] = f(bounds[i], q.min(0) if f is np.minimum else q.max(0))
+            if keep_outer:
+                kept[0].append(mu)
+                kept[1].append(sd)
+        outer = [np.concatenate(k) for k in kept] if keep_outer else [None, None]
+        return HSMResult(*bounds, info, *outer)
     return HSMResult(mean.min(0), mean.max(0), std.min(0), std.max(0), info,
                      mean if keep_outer else None, std if keep_outer else None)
 
