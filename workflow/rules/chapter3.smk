@@ -9,6 +9,10 @@
 # label/thesis) and vbi_version, so editing one case reruns its group's job and what is built
 # from that group's files, nothing else.
 #
+# Renderers: the eight tables are written by one job (chapter3_tables) and Figs 3.6-3.12 by one
+# job (chapter3_convergence), for the same start-up reason; Figs 3.3, 3.4, 3.5, 3.13 have one
+# job each (chapter3_figure).
+#
 # The thesis does not state the evaluation time of Tables 3.3-3.10; workflow/scripts/
 # chapter3_solve.py defines two rules, (a) the nominal peak and (b) the first time the nominal
 # response equals the thesis's printed midpoint 6.03800e-3 m, and every table shows both.
@@ -156,7 +160,8 @@ CH3_FIGURES = {
                     title="Fig 3.5: IAM vs Monte Carlo, all six parameters interval, ICR 0.1"),
     **{f"fig_3_{6 + i}": dict(kind="convergence", cases=[f"table3_{4 + i}_icr0.1"],
                               files=["lhnpso", "iam", "vertex"],
-                              title=f"Fig 3.{6 + i}: LHNPSO convergence, ICR({p}) = 0.1")
+                              title=f"Fig 3.{6 + i}: LHNPSO convergence, ICR({p}) = 0.1, "
+                                    "single-point load")
        for i, p in enumerate(CH3_PARAMETERS + ["all six"])},
     "fig_3_13": dict(kind="bounds_vs_icr", groups=_CH3_SINGLE + ["table3_10"],
                      files=["iam", "lhnpso"],
@@ -297,6 +302,8 @@ rule chapter3_errata:
     input:
         tables=expand(f"{CH3_DIR}/tables/{{table}}.csv", table=CH3_TABLE_LIST),
         iam=[result("chapter3", c, "iam") for c in ch3_errata_cases()],
+        mc=[result("chapter3", c, m) for c in CH3_FIGURES["fig_3_5"]["cases"] if c in CH3
+            and "mcsm_interval" in CH3[c]["methods"] for m in ("iam", "vertex", "mcsm_interval")],
     output:
         f"{CH3_DIR}/ERRATA.md",
     params:

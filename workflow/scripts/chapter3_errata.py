@@ -16,7 +16,8 @@ import math
 import sys
 from pathlib import Path
 
-from wfutil import run_logged, setup_logging
+import numpy as np
+from wfutil import load_results, run_logged, setup_logging
 
 from vbi.report import atomic_write_text, thesis_bounds
 
@@ -76,7 +77,8 @@ def _static_deflection(nominal: dict) -> float:
     return P * b["L"] ** 3 / (48 * b["E"] * b["I"])
 
 
-def build(spec: dict, tables: dict[str, list[dict]], iam: dict, vbi_version: str) -> str:
+def build(spec: dict, tables: dict[str, list[dict]], iam: dict, vbi_version: str,
+          mc: dict | None = None) -> str:
     mid = spec["thesis_midpoint"]
     contacts = [c for c in ("single_point", "axles")
                 if any(_sel(rows, contact=c) for rows in tables.values())]
@@ -164,6 +166,9 @@ def build(spec: dict, tables: dict[str, list[dict]], iam: dict, vbi_version: str
     # 4. E and rho: dlnW/dlnE + dlnW/dlnrho = -1
     if "3.7" in tables and "3.8" in tables:
         eE, er = _thesis_elasticity("3.8"), _thesis_elasticity("3.7")
+        masses = [k for k in ("3.4", "3.5", "3.6") if k in tables]
+        th_m = [_thesis_elasticity(k) for k in masses]
+        our_m = [_our_elasticity(tables[k], "single_point", "a") for k in masses]
         ours = []
         for k, ds in iam.items():
             for rule in ("a", "b"):
@@ -180,7 +185,11 @@ def build(spec: dict, tables: dict[str, list[dict]], iam: dict, vbi_version: str
                 f"The thesis's IAM half-widths (ICR 0.01) imply |dlnW/dlnE| = {eE:.4f} (Table "
                 f"3.8) and |dlnW/dlnrho| = {er:.4f} (Table 3.7): with any signs the sum is "
                 f"{-eE - er:+.3f} or {-eE + er:+.3f}, never -1. Ours (exact sensitivities "
-                "of the all-parameter case): " + "; ".join(ours) + ".", ""]
+                "of the all-parameter case): " + "; ".join(ours) + ". The thesis's E (and I) "
+                "width is close to ours at the peak (rule (a)), its rho width is not close to "
+                "ours at either time, and its mass widths (item 3) are about "
+                f"{_rng([v / m for v, m in zip(th_m, our_m, strict=True)], '{:.2f}')} of the "
+                "exact ones: no single evaluation time makes all its widths consistent.", ""]
     # 5. PSO wider than the exact linear bounds
     mass_tables = [k for k in ("3.4", "3.5", "3.6") if k in tables]
     if mass_tables:
@@ -286,6 +295,26 @@ def build(spec: dict, tables: dict[str, list[dict]], iam: dict, vbi_version: str
                 f"{_rng(th_gap, '{:.2g}')} % with the thesis's own ranges and 10,000 samples: "
                 f"the thesis's MC shortfall is {_rng(th_ratio, '{:.0f}')} times what "
                 "sampling explains.", ""]
+    # 10. Fig 3.5: IAM vs MC over time
+    for case, r in (mc or {}).items():
+        if not {"iam", "mcsm_interval", "vertex"} <= set(r):
+            continue
+        peak = float(r["iam"]["midpoint"].max())
+        d = {m: max(float(np.max(np.abs(r[m][b].values - r["mcsm_interval"][b].values)))
+                    for b in ("lower", "upper")) for m in ("iam", "vertex")}
+        k = int(np.argmax(np.abs(r["iam"]["lower"].values - r["mcsm_interval"]["lower"].values)))
+        out += ["10. **Fig 3.5 (IAM vs Monte Carlo, all six parameters, ICR 0.1).** The "
+                "thesis says the two agree very well. Ours (`" + case + "`): the IAM bounds "
+                f"differ from the MC bounds by up to {1e3 * d['iam']:.2f} mm "
+                f"({100 * d['iam'] / peak:.0f} % of the nominal peak {1e3 * peak:.1f} mm; "
+                f"largest for the lower bound at t = {float(r['iam']['time'].values[k]):.2f} "
+                f"s), the vertex bounds by up to {1e3 * d['vertex']:.2f} mm. With 10 % on E, I "
+                "and rho the bridge frequencies change by up to sqrt(1.1^2 / 0.9) - 1 = 16 %, "
+                "which shifts the "
+                "dynamic part of the response in time: a first-order expansion about the "
+                "midpoint cannot follow that phase shift, so IAM is not accurate over the "
+                "whole history at this ICR (Fig 3.5 (b)). Its error is of second order in the "
+                "ICR (and zero for the masses alone, in which W is linear).", ""]
     out += ["## Transcription-level points", "",
             "- Table 3.7 at ICR 0.1: the IAM lower bound 5.79651e-03 breaks the symmetry "
             "about 6.03800e-03 that every other IAM pair has (5.79650e-03 expected).",
@@ -321,7 +350,7 @@ def _first_frequency(nom: dict) -> float:
     return (math.pi / b["L"]) ** 2 * math.sqrt(b["E"] * b["I"] / b["rho"]) / (2 * math.pi)
 
 
-def make_errata(spec, table_paths, iam_paths, out_path, vbi_version) -> None:
+def make_errata(spec, table_paths, iam_paths, out_path, vbi_version, mc_paths=()) -> None:
     from vbi.io import read_dataset
 
     tables = {}
@@ -331,13 +360,14 @@ def make_errata(spec, table_paths, iam_paths, out_path, vbi_version) -> None:
             tables[rows[0]["table"]] = rows
     tables = dict(sorted(tables.items(), key=lambda kv: [int(x) for x in kv[0].split(".")]))
     iam = {Path(p).parent.name: read_dataset(p) for p in iam_paths}
-    atomic_write_text(out_path, build(spec, tables, iam, vbi_version))
+    atomic_write_text(out_path, build(spec, tables, iam, vbi_version,
+                                      load_results(mc_paths) if mc_paths else {}))
 
 
 def _snakemake_main(smk) -> None:
     logger = setup_logging(smk.log[0] if smk.log else None, "chapter3_errata")
     run_logged(logger, make_errata, dict(smk.params.spec), list(smk.input.tables),
-               list(smk.input.iam), smk.output[0], smk.params.vbi_version)
+               list(smk.input.iam), smk.output[0], smk.params.vbi_version, list(smk.input.mc))
 
 
 def _cli(argv) -> None:

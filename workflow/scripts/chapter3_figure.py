@@ -32,7 +32,7 @@ from vbi.plotting import MM, new_figure, save_figure
 from vbi.report import thesis_bounds
 
 TIME = "time t since the vehicle entered the bridge (s)"
-ICR = "interval change ratio ICR = half-width / midpoint"
+ICR = "ICR = half-width / midpoint"
 PARAM_COLOURS = {"m1": "tab:blue", "m2": "tab:orange", "m_v": "tab:green", "rho": "tab:red",
                  "E": "tab:purple", "I": "tab:brown", "all": "black"}
 PARAM_NAMES = {"m1": "m1", "m2": "m2", "m_v": "m_v", "rho": "rho", "E": "E", "I": "I",
@@ -155,12 +155,13 @@ def draw_mc(spec, results):
         ax.plot(t, MM * iam[b].values, color="tab:blue", lw=1.5,
                 label="IAM (Eqs 3.7-3.8)" if b == "lower" else None)
         ax.plot(t, MM * mc[b].values, color="tab:orange", lw=1.0, ls="--",
-                label=f"MCSM, {int(mc.attrs['samples_mc'])} uniform samples"
+                label=f"MCSM ({int(mc.attrs['samples_mc'])} samples)"
                 if b == "lower" else None)
         ax.plot(t, MM * vert[b].values, color="tab:green", lw=0.9, ls=":",
-                label="vertex method (64 corners)" if b == "lower" else None)
+                label=f"vertex ({2 ** len(vert.attrs['interval'].split(','))} corners)"
+                if b == "lower" else None)
         ax.plot(pso["time"].values, MM * pso[b].values, "k^" if b == "upper" else "kv", ms=5,
-                label=f"LHNPSO ({b}) at the evaluation times")
+                label=f"LHNPSO {b} bound (rule times)")
     ax.set(ylabel="deflection bounds (mm, + down)", xlim=(t[0], t[-1]))
     ax.set_title(f"(a) bounds, {spec['cases'][case]['label']}", fontsize=9, loc="left")
     for b, ls in (("lower", "-"), ("upper", "--")):
@@ -172,9 +173,8 @@ def draw_mc(spec, results):
     ax2.set(xlabel=TIME, ylabel="difference from MCSM (mm)")
     ax2.set_title("(b) IAM and vertex bounds minus the Monte Carlo bounds", fontsize=9,
                   loc="left")
-    h1, l1 = ax.get_legend_handles_labels()
-    h2, l2 = ax2.get_legend_handles_labels()
-    fig.legend(h1 + h2, l1 + l2, loc="outside lower center", ncols=3, frameon=False)
+    ax.legend(loc="upper left", fontsize=7, ncols=2)
+    ax2.legend(loc="lower left", fontsize=7, ncols=2)
     return fig
 
 
@@ -191,18 +191,16 @@ def draw_convergence(spec, results):
                                         ("upper", "(b) upper bound"))):
             ax = axes[row, col]
             ax.plot(it, MM * pso[f"history_{b}"].values[:, kp], color="tab:blue", lw=1.4,
-                    label="LHNPSO best so far")
+                    label=f"LHNPSO best so far ({int(pso.attrs['pso_particles'])} particles x "
+                          f"{int(pso.attrs['pso_iterations'])} iterations)")
             ax.axhline(MM * float(iam[b].values[_k(iam, tr)]), color="tab:orange", ls="--",
                        lw=1.0, label="IAM")
             ax.axhline(MM * float(vert[b].values[_k(vert, tr)]), color="tab:green", ls=":",
                        lw=1.2, label="vertex method")
-            ax.set_title(f"{tag}, {RULE_TEXT[rule]} (t = {tr:.3f} s)", fontsize=9, loc="left")
+            ax.set_title(f"{tag}, rule ({rule}), t = {tr:.3f} s", fontsize=9, loc="left")
             ax.set_ylabel("deflection (mm, + down)")
             if row == 1:
                 ax.set_xlabel("iteration")
-    fig.text(0.01, 0.995, f"{spec['cases'][case]['label']}; "
-             f"{int(pso.attrs['pso_particles'])} particles x "
-             f"{int(pso.attrs['pso_iterations'])} iterations", fontsize=8, va="top")
     _legend(fig, axes[0, 0])
     return fig
 

@@ -28,7 +28,7 @@ import time
 from pathlib import Path
 
 import numpy as np
-from wfutil import run_logged, setup_logging
+from wfutil import run_logged, setup_logging, workflow_case
 
 
 def rule_times(model, target: float) -> dict:
@@ -120,7 +120,7 @@ def _cli(argv) -> None:
     a = ap.parse_args(argv)
     from vbi.config import iter_cases, load_config
 
-    cases = {cid: c for ch, cid, c in iter_cases(load_config(a.config))
+    cases = {cid: workflow_case(c) for ch, cid, c in iter_cases(load_config(a.config))
              if ch == "chapter3" and re.sub(r"_icr[0-9.]+", "", cid, count=1) == a.group}
     tasks = [[c, m] for c in cases for m in cases[c]["methods"]]
     outputs = [a.outdir / c / f"{m}.nc" for c, m in tasks]

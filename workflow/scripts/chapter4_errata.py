@@ -93,7 +93,7 @@ def build(spec, tables, comparison, res, vbi_version) -> str:
                 f"std bounds are {_rng(ratios, '{:.2f}')} times ours. Ours are the stated "
                 "model's: our first-order RIMM and our nested simulation (HSM) agree within "
                 f"{_rng([_f(r['rimm_vs_hsm_pct']) for r in s], '{:+.1f}')} % (see also item 6), "
-                "so no reading of the model's std can be 5-10x larger. The thesis's upper "
+                "so the thesis's values are not what the stated model gives. The thesis's upper "
                 "bounds also zigzag: they change direction "
                 f"{reversals(th_u)} times in the 7 seconds, by factors up to "
                 f"{max(jumps_th):.2f} between neighbours (e.g. 0.00886 at 3 s, 0.03162 at 4 s, "

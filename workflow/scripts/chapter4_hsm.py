@@ -17,7 +17,7 @@ Outside Snakemake::
 import sys
 import time
 
-from wfutil import run_logged, setup_logging
+from wfutil import run_logged, setup_logging, workflow_case
 
 VARS = ("mean_lower", "mean_upper", "std_lower", "std_upper")
 
@@ -79,7 +79,7 @@ def _cli(argv) -> None:
     from vbi.config import iter_cases, load_config
 
     _, config, case_id, out, *shard = argv
-    case = next(c for ch, cid, c in iter_cases(load_config(config))
+    case = next(workflow_case(c) for ch, cid, c in iter_cases(load_config(config))
                 if ch == "chapter4" and cid == case_id)
     run_shard(case, case_id, [int(x) for x in shard] or [0, 1], out, logger)
 

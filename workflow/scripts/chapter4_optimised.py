@@ -20,7 +20,7 @@ import sys
 import time
 
 import numpy as np
-from wfutil import run_logged, setup_logging
+from wfutil import run_logged, setup_logging, workflow_case
 
 VARS = ("mean_lower", "mean_upper", "std_lower", "std_upper")
 CANDIDATES = (1.0, 0.5, 0.25, 0.2, 0.1, 0.05, 0.02, 0.01, 0.005, 0.002, 0.001)
@@ -98,7 +98,7 @@ def _cli(argv) -> None:
     from vbi.config import iter_cases, load_config
 
     config, case_id, rimm_opt, out = argv
-    case = next(c for ch, cid, c in iter_cases(load_config(config))
+    case = next(workflow_case(c) for ch, cid, c in iter_cases(load_config(config))
                 if ch == "chapter4" and cid == case_id)
     optimise(case, case_id, rimm_opt, out, setup_logging(None, "chapter4_optimised"))
 

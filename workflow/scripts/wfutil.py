@@ -49,3 +49,16 @@ def run_logged(logger: logging.Logger, func, *args, **kwargs):
     except Exception:
         logger.exception("failed")
         raise
+
+
+def workflow_case(case: dict) -> dict:
+    """A validated case as a workflow job receives it (common.smk ``solver_case``): plain JSON
+    data with sorted keys, without the descriptive ``label`` / ``thesis`` keys. Scripts run
+    outside Snakemake use it so that they reproduce the workflow's numbers exactly (sampling
+    methods assign random streams in the order of the ``random`` / ``interval`` keys)."""
+    import json
+
+    from vbi.config import canonical_json
+
+    return {k: v for k, v in json.loads(canonical_json(case)).items()
+            if k not in ("label", "thesis")}
