@@ -237,3 +237,31 @@ def test_configs_are_valid():
         cases = list(iter_cases(load_config(path)))
         assert {c for _, c, _ in cases} >= {"fig2_3", "table2_4", "table2_10", "fig2_15"}
         assert all(case["seed"] == 20140101 for _, _, case in cases)
+
+
+@pytest.mark.slow
+def test_corrupt_or_other_version_outputs_are_rebuilt(quick_run, tmp_path):
+    """A truncated NetCDF and one written by another vbi version are detected before
+    planning, moved aside to *.stale and rebuilt; nothing else reruns."""
+    import shutil
+
+    import netCDF4
+
+    work = tmp_path / "copy"
+    shutil.copytree(quick_run[0], work, symlinks=True)
+    bad = work / CH2 / "table2_7" / "rvfmm.nc"
+    bad.write_bytes(bad.read_bytes()[:200])  # truncated
+    old = work / CH2 / "fig2_10" / "deterministic.nc"
+    with netCDF4.Dataset(old, "a") as nc:
+        nc.setncattr("vbi_version", "0.0.1")
+    r = snakemake(work, "-n", "chapter2")
+    assert r.returncode == 0, r.stderr[-2000:]
+    solves = sorted(j for j, _ in planned_jobs(r.stdout + r.stderr) if j.startswith("solve_"))
+    assert solves == ["solve_chapter2_fig2_10", "solve_chapter2_table2_7"], solves
+    assert (bad.parent / "rvfmm.nc.stale").exists() and "will be rebuilt" in r.stderr
+    r = snakemake(work, "-j2", "chapter2")
+    assert r.returncode == 0, r.stderr[-2000:]
+    with netCDF4.Dataset(bad) as nc:
+        assert nc.getncattr("method") == "rvfmm"
+    r = snakemake(work, "-n", "chapter2")
+    assert "Nothing to be done" in r.stdout + r.stderr

@@ -114,3 +114,23 @@ for _chapter, _cases in CASES.items():
             threads: 1
             script:
                 "../scripts/solve_case.py"
+
+
+# -- stale outputs -------------------------------------------------------------------------
+# Snakemake trusts any existing output file. A NetCDF result that is unreadable (e.g. a disk
+# filled up mid-write by another tool), lacks vbi's provenance, or was written by another vbi
+# version must not be reused: before planning, such a file is moved aside to <file>.stale
+# (kept for inspection, never deleted) so that the job that makes it runs again.
+def _quarantine_stale_results(root="results"):
+    from pathlib import Path
+
+    from vbi.io import stale_reason
+
+    for path in sorted(Path(root).glob("*/*/*.nc")):
+        reason = stale_reason(path)
+        if reason is not None:
+            path.replace(path.with_name(path.name + ".stale"))
+            print(f"vbi: {path} will be rebuilt: {reason}", file=sys.stderr)
+
+
+_quarantine_stale_results()
