@@ -1,0 +1,33 @@
+"""The SLURM workflow profile plans the workflow (dry run; no cluster needed)."""
+
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import yaml
+
+REPO = Path(__file__).resolve().parents[1]
+PROFILE = REPO / "workflow" / "profiles" / "slurm"
+
+
+def test_slurm_profile_selects_the_executor_and_resources():
+    cfg = yaml.safe_load((PROFILE / "config.yaml").read_text())
+    assert cfg["executor"] == "slurm"
+    assert {"mem_mb", "runtime"} <= set(cfg["default-resources"])
+
+
+def test_slurm_profile_dry_run_plans_every_chapter(tmp_path):
+    (tmp_path / "cfg.yaml").write_text((REPO / "config" / "quick.yaml").read_text())
+    cmd = [sys.executable, "-m", "snakemake", "--snakefile", str(REPO / "Snakefile"),
+           "--directory", str(tmp_path), "--configfile", str(tmp_path / "cfg.yaml"),
+           "--workflow-profile", str(PROFILE), "-n", "all"]
+    r = subprocess.run(cmd, capture_output=True, text=True, timeout=300,
+                       env=dict(os.environ, MPLBACKEND="Agg"))
+    out = r.stdout + r.stderr
+    assert r.returncode == 0, out[-3000:]
+    assert f"Using workflow specific profile {PROFILE}" in out
+    stats = {ln.split()[0] for ln in out.splitlines() if ln.strip()}
+    for chapter in ("chapter2", "chapter3", "chapter4", "chapter5"):  # the Job stats table
+        assert chapter in stats, chapter
+    assert not (tmp_path / "results" / "chapter2").exists()  # a dry run computes nothing
