@@ -27,7 +27,8 @@ def test_slurm_profile_dry_run_plans_every_chapter(tmp_path):
     out = r.stdout + r.stderr
     assert r.returncode == 0, out[-3000:]
     assert f"Using workflow specific profile {PROFILE}" in out
-    stats = {ln.split()[0] for ln in out.splitlines() if ln.strip()}
-    for chapter in ("chapter2", "chapter3", "chapter4", "chapter5"):  # the Job stats table
-        assert chapter in stats, chapter
+    stats = {ln.split()[0] for ln in out.splitlines() if ln.strip()}  # incl. the Job stats
+    for chapter in ("chapter2", "chapter3", "chapter4", "chapter5"):
+        assert any(s.startswith(f"{chapter}_") or s.startswith(f"solve_{chapter}")
+                   for s in stats), chapter
     assert not (tmp_path / "results" / "chapter2").exists()  # a dry run computes nothing
