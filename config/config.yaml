@@ -1,4 +1,5 @@
-# vbi workflow configuration: thesis Chapters 2-4 at full size (reproduces the thesis's setup).
+# vbi workflow configuration: thesis Chapters 2-5 at full size (reproduces the thesis's setup;
+# Chapter 5's HSM sample sizes are reduced to fit the run time, see its section).
 # Validated against workflow/schemas/config.schema.yaml before any job runs.
 # A case id names the thesis table/figure the case makes; each job receives only its own case
 # section, so editing one case reruns only that case and what is built from it.

@@ -1,7 +1,8 @@
 # Quick configuration for tests and CI: the same cases and keys as config/config.yaml
 # (so that `--configfile config/quick.yaml` fully overrides it), with 200 MC samples,
 # dt = 0.01 s, 5 modes and 50 road harmonics; Chapter 3: LHNPSO 10 particles x 20 iterations;
-# Chapter 4: HSM 200 x 200. Not for comparing with the thesis.
+# Chapter 4: HSM 200 x 200; Chapter 5: 10 FE elements, 4 modes, HSM 10 x 40 / 8 x 20. Not for
+# comparing with the thesis.
 seed: 20140101
 chapters:
   chapter2:
@@ -1606,8 +1607,9 @@ chapters:
     shards: 1  # HSM outer loop of each case split into this many jobs, merged exactly
     cases:
       # Quick sizes: 10 elements, 4 modes, dt = 0.01 s, HSM 10 x 40 (tables) and 8 x 20
-      # (figures, two-axle twins), one HSM shard (tests/test_workflow_ch5.py checks the
-      # 2-shard merge separately). Not for comparing with the thesis.
+      # (two-axle twins), none for the figure-only cases, one HSM shard
+      # (tests/test_workflow_ch5.py checks the shard merge separately). Not for comparing
+      # with the thesis.
       # Fig 5.2: 'all parameters random' (ICR = 0): the mean is a single curve
       fig5_2:
         label: "COV(rho, E, I) = 0.05, ICR(m1, m2, m_v) = 0, v = 5 m/s"
@@ -1621,7 +1623,7 @@ chapters:
         dt: 0.01
         random: {rho: {cov: 0.05}, E: {cov: 0.05}, I: {cov: 0.05}}
         interval: {m1: {icr: 0.0}, m2: {icr: 0.0}, m_v: {icr: 0.0}}
-        methods: [deterministic, ripm, hsm]
+        methods: [deterministic, ripm]
         samples: {hsm_outer: 8, hsm_inner: 20}
       fig5_3:
         label: "COV(rho, E, I) = 0.05, ICR(m1) = 0.1, v = 5 m/s"
@@ -1635,7 +1637,7 @@ chapters:
         dt: 0.01
         random: {rho: {cov: 0.05}, E: {cov: 0.05}, I: {cov: 0.05}}
         interval: {m1: {icr: 0.1}}
-        methods: [deterministic, ripm, hsm]
+        methods: [deterministic, ripm]
         samples: {hsm_outer: 8, hsm_inner: 20}
       fig5_4:
         label: "COV(rho, E, I) = 0.05, ICR(m2) = 0.1, v = 5 m/s"
@@ -1649,7 +1651,7 @@ chapters:
         dt: 0.01
         random: {rho: {cov: 0.05}, E: {cov: 0.05}, I: {cov: 0.05}}
         interval: {m2: {icr: 0.1}}
-        methods: [deterministic, ripm, hsm]
+        methods: [deterministic, ripm]
         samples: {hsm_outer: 8, hsm_inner: 20}
       fig5_5:
         label: "COV(rho, E, I) = 0.05, ICR(m_v) = 0.1, v = 5 m/s"
@@ -1663,7 +1665,7 @@ chapters:
         dt: 0.01
         random: {rho: {cov: 0.05}, E: {cov: 0.05}, I: {cov: 0.05}}
         interval: {m_v: {icr: 0.1}}
-        methods: [deterministic, ripm, hsm]
+        methods: [deterministic, ripm]
         samples: {hsm_outer: 8, hsm_inner: 20}
       fig5_6:
         label: "COV(rho, E, I) = 0.05, ICR(m1, m2, m_v) = 0.1, v = 10 m/s"
@@ -1677,7 +1679,7 @@ chapters:
         dt: 0.01
         random: {rho: {cov: 0.05}, E: {cov: 0.05}, I: {cov: 0.05}}
         interval: {m1: {icr: 0.1}, m2: {icr: 0.1}, m_v: {icr: 0.1}}
-        methods: [deterministic, ripm, hsm]
+        methods: [deterministic, ripm]
         samples: {hsm_outer: 8, hsm_inner: 20}
       fig5_9:
         label: "COV(E) = 0.05, ICR(m1, m2, m_v) = 0.1, v = 5 m/s"
@@ -1691,7 +1693,7 @@ chapters:
         dt: 0.01
         random: {E: {cov: 0.05}}
         interval: {m1: {icr: 0.1}, m2: {icr: 0.1}, m_v: {icr: 0.1}}
-        methods: [deterministic, ripm, hsm]
+        methods: [deterministic, ripm]
         samples: {hsm_outer: 8, hsm_inner: 20}
       fig5_11:
         label: "COV(I) = 0.05, ICR(m1, m2, m_v) = 0.2, v = 5 m/s"
@@ -1705,7 +1707,7 @@ chapters:
         dt: 0.01
         random: {I: {cov: 0.05}}
         interval: {m1: {icr: 0.2}, m2: {icr: 0.2}, m_v: {icr: 0.2}}
-        methods: [deterministic, ripm, hsm]
+        methods: [deterministic, ripm]
         samples: {hsm_outer: 8, hsm_inner: 20}
       fig5_15:
         label: "COV(rho, E, I) = 0.02, ICR(m1, m2, m_v) = 0.1, v = 5 m/s"
@@ -1719,7 +1721,7 @@ chapters:
         dt: 0.01
         random: {rho: {cov: 0.02}, E: {cov: 0.02}, I: {cov: 0.02}}
         interval: {m1: {icr: 0.1}, m2: {icr: 0.1}, m_v: {icr: 0.1}}
-        methods: [deterministic, ripm, hsm]
+        methods: [deterministic, ripm]
         samples: {hsm_outer: 8, hsm_inner: 20}
       fig5_17:
         label: "COV(rho, E, I) = 0.02, ICR(m1, m2, m_v) = 0.2, v = 10 m/s"
@@ -1733,7 +1735,7 @@ chapters:
         dt: 0.01
         random: {rho: {cov: 0.02}, E: {cov: 0.02}, I: {cov: 0.02}}
         interval: {m1: {icr: 0.2}, m2: {icr: 0.2}, m_v: {icr: 0.2}}
-        methods: [deterministic, ripm, hsm]
+        methods: [deterministic, ripm]
         samples: {hsm_outer: 8, hsm_inner: 20}
       # Table 5.3 (mean bounds) as captioned, COV(E) = 0.05 (the text says COV(all)); also Fig 5.10
       table5_3:

@@ -16,8 +16,9 @@
 #                          model), split by the chapter's `shards: N` into N jobs writing
 #                          temporary results/chapter5/<case>/hsm.shard-<i>-of-<N>.nc, merged by
 #                          `chapter5_hsm_merge` into hsm.nc (min of the lower, max of the upper
-#                          bounds: exact, every shard uses the same inner samples); with N = 1
-#                          chapter5_hsm writes hsm.nc itself.
+#                          bounds: exact, every shard uses the same inner samples; bit for bit
+#                          the unsharded result when hsm_inner >= 1000, else to round-off);
+#                          with N = 1 chapter5_hsm writes hsm.nc itself.
 # Products: Tables 5.3-5.10 (the single-point case, as the thesis, with its two-axle twin
 # `<case>_axles` beside), fe_coupled_vs_analytic_decoupled, ripm_first_vs_second_vs_hsm,
 # Figures 5.2-5.17, ERRATA.md. A product whose cases are missing from the config is skipped

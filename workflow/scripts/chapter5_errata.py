@@ -104,7 +104,8 @@ def build(spec, tables, comparison, orders, res, vbi_version) -> str:
         th3, th2 = _thesis("5.3"), _thesis("4.2")
         same = [k for k in th3 if k in th2 and abs(th3[k] / th2[k] - 1) < 1e-3]
         exact = [k for k in th3 if k in th2 and th3[k] == th2[k]]
-        edge = [r for r in m if float(r["time_s"]) in (1.0, 7.0)]
+        first = [r for r in m if float(r["time_s"]) == min(float(x["time_s"]) for x in m)]
+        last = [r for r in m if float(r["time_s"]) == max(float(x["time_s"]) for x in m)]
         item("**Table 5.3 is the Chapter 4 single-point result, not a two-axle coupled FE "
              f"result.** {len(same)} of its {len(th3)} printed values equal Table 4.2's "
              f"within 0.1 % ({len(exact)} digit for digit), although Table 4.2 is the "
@@ -114,10 +115,14 @@ def build(spec, tables, comparison, orders, res, vbi_version) -> str:
              f"thesis's HSM {_rng([_f(r['hsm_vs_thesis_pct']) for r in m], '{:+.2f}')} % over "
              "t = 1..7 s and both bounds (the same -6 % .. +4 % as Table 4.2 with the stated "
              "zeta = 0.05). The real two-axle coupled model differs by "
-             f"{_rng([_f(r['axles_ripm_vs_thesis_pct']) for r in m], '{:+.1f}')} % "
-             f"(at entry and exit, t = 1 and 7 s: "
-             f"{_rng([_f(r['axles_ripm_vs_thesis_pct']) for r in edge], '{:+.1f}')} %), so "
-             "the printed table cannot come from the model the chapter describes.")
+             f"{_rng([_f(r['axles_ripm_vs_thesis_pct']) for r in m], '{:+.1f}')} %, most "
+             f"at entry (t = {_f(first[0]['time_s']):g} s: "
+             f"{_rng([_f(r['axles_ripm_vs_thesis_pct']) for r in first], '{:+.1f}')} %: about half "
+             "the weight rides on the rear axle, S = 4.27 m behind, still near the support) "
+             f"and exit (t = {_f(last[0]['time_s']):g} s: "
+             f"{_rng([_f(r['axles_ripm_vs_thesis_pct']) for r in last], '{:+.1f}')} %: the "
+             "rear axle is then 4.27 m nearer midspan than the single point), so the printed "
+             "table cannot come from the model the chapter describes.")
         d = [_f(r["thesis_difference_pct"]) for r in m]
         ours = [abs(_f(r["ripm_vs_hsm_pct"])) for r in m]
         item("**Table 5.3's difference column.** The text says the largest mean difference "
@@ -134,9 +139,11 @@ def build(spec, tables, comparison, orders, res, vbi_version) -> str:
         for t in std_tables:
             s = _data(tables, t, "std")
             ratio = [_f(r["thesis_over_ours_ripm"]) for r in s]
-            lines.append(f"Table {t}: thesis / ours {_rng(ratio, '{:.2f}')}")
+            lines.append(f"Table {t}: {_rng(ratio, '{:.2f}')} (median "
+                         f"{float(np.median(ratio)):.1f})")
         item("**The std tables (5.4-5.10) are several times larger than the stated model "
-             "gives, and erratic in time.** Thesis RIPM over our RIPM (single-point case): "
+             "gives, and erratic in time.** Thesis RIPM over our RIPM (single-point case, "
+             "over the table times and both bounds): "
              + "; ".join(lines) + ". No reading of the case (E, I or all random, ICR 0.1 or "
              "0.2, the two-axle model) closes the gap; the values jump by up to 30x between "
              "neighbouring seconds (Table 5.7: 0.0219 m at 4 s, 0.000658 m at 5 s) where "
@@ -248,9 +255,9 @@ def build(spec, tables, comparison, orders, res, vbi_version) -> str:
         key = "fe_coupled_vs_analytic_decoupled_max_pct"
         if sp:
             txt += ("With the single-point load the FE coupled and the analytic decoupled "
-                    f"peaks differ by {_rng([_f(r[key]) for r in sp], '{:+.3f}')} "
+                    f"peaks differ by {_rng([_f(r[key]) for r in sp], '{:+.1e}')} "
                     f"% (largest difference over the history "
-                    f"{_rng([_f(r['max_abs_diff_rel_pct']) for r in sp], '{:.3f}')} % of the "
+                    f"{_rng([_f(r['max_abs_diff_rel_pct']) for r in sp], '{:.1e}')} % of the "
                     "peak): the FE discretisation and the time integration are not the "
                     "issue. ")
         if ax:
@@ -277,11 +284,31 @@ def build(spec, tables, comparison, orders, res, vbi_version) -> str:
                              f"{summ(contact, 'std', 'ripm_vs_hsm_pct'):.2f} % (RIPM2 "
                              f"{summ(contact, 'std', 'ripm2_vs_hsm_pct'):.2f} %)")
         se = float(np.median([_f(r["hsm_mc_se_pct"]) for r in orders if r["quantity"] == "std"]))
+        draws = [float(x.split("=")[1]) for r in orders for x in
+                 r["hsm_inner_draw_std"].split("; ") if "=" in x]
+        zero = sorted({(r["case"], float(r["time_s"])) for r in orders
+                       if r["quantity"] == "std" and _f(r["ripm"]) == 0.0})
+        worst = max((r for r in orders if r["quantity"] == "std"),
+                    key=lambda r: abs(_f(r["ripm_vs_hsm_pct"])) if _f(r["ripm"]) > 0 else 0)
         item("**RIPM vs HSM in our runs** (`tables/ripm_first_vs_second_vs_hsm.md`): largest "
              "|difference| over the table cases and times, " + "; ".join(parts) + ". The "
-             f"median Monte Carlo standard error of an HSM std bound is {se:.1f} %, so std "
-             "differences of a few per cent are sampling error (the thesis's HSM sizes for "
-             "Chapter 5 are not stated; ours are in the tables).")
+             f"median Monte Carlo standard error of an HSM std bound is {se:.1f} %, and with "
+             "common random numbers the error is the same at every time: the realised std of "
+             f"the standardised inner draws (per parameter, in the tables) is {_rng(draws)} "
+             "instead of 1, so constant offsets of a few per cent are HSM sampling error (a "
+             "one-parameter case whose draws have std 0.969 gives an HSM std 3 % below the "
+             "exact one). The larger differences, at single times, are where the first-order "
+             "sensitivity nearly vanishes or the response's phase shifts with the frequency "
+             "(late in the passage), so that the second-order terms dominate: e.g. "
+             f"`{worst['case']}` at {_f(worst['time_s']):g} s ({worst['bound']} bound): RIPM "
+             f"{_f(worst['ripm_vs_hsm_pct']):+.1f} %, RIPM2 "
+             f"{_f(worst['ripm2_vs_hsm_pct']):+.1f} % vs HSM; RIPM2 is often, not always, "
+             "closer. "
+             + (("A difference of -100 % is a first-order std lower bound of exactly 0 (the "
+                 "interval box contains a zero of the first-order sensitivity) where HSM's "
+                 "inner std stays positive: " + ", ".join(f"`{c}` at {t:g} s" for c, t in zero)
+                 + ". ") if zero else "")
+             + "The thesis's HSM sizes for Chapter 5 are not stated; ours are in the tables.")
 
     item("**Derivation typos in Section 5.3** (the implementation follows the physics, not "
          "the print): Eqs 5.26 and 5.41 use the wrong tyre displacement (y1/y3 mix-up; Eq "

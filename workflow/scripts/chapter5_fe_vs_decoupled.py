@@ -92,8 +92,9 @@ def render_markdown(spec: dict, rows: list[dict]) -> str:
     summary = []
     for (contact, v), rs in sorted(by.items()):
         r = rs[0]
-        summary.append(f"- `{contact}`, v = {v:g} m/s ({len(rs)} cases, the same nominal "
-                       f"model): FE coupled peak {r['fe_coupled_max_m'] * 1e3:.3f} mm at "
+        summary.append(f"- `{contact}`, v = {v:g} m/s ({len(rs)} case"
+                       f"{'s' if len(rs) > 1 else ''}, the same nominal model): FE coupled "
+                       f"peak {r['fe_coupled_max_m'] * 1e3:.3f} mm at "
                        f"{r['fe_coupled_t_max_s']:.2f} s vs analytic decoupled "
                        f"{r['analytic_decoupled_max_m'] * 1e3:.3f} mm at "
                        f"{r['analytic_decoupled_t_max_s']:.2f} s "

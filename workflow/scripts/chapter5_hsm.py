@@ -8,7 +8,10 @@ nested loop itself (every outer x inner sample is one coupled Newmark run of the
 batched). Every shard draws the same outer sample set and the same inner samples (seeded,
 common random numbers), so the bounds over all outer samples are the elementwise min of the
 shards' lower and max of their upper bounds: ``mode: merge`` applies
-:func:`vbi.uq.hybrid.merge_hsm` and writes ``hsm.nc``, identical to an unsharded run.
+:func:`vbi.uq.hybrid.merge_hsm` and writes ``hsm.nc``. The merge is exact; the result equals
+an unsharded run bit for bit when every solver call holds one outer sample (``hsm_inner >=
+1000``, hsm's batch: the full configuration's table cases) and to round-off otherwise (several
+outer samples then share a batched call, grouped from each shard's first sample).
 
 Outside Snakemake::
 
@@ -27,12 +30,34 @@ SAME = ("case", "config_sha256", "seed", "samples_hsm_outer", "samples_hsm_inner
         "vbi_version")
 
 
+def inner_draw_moments(case: dict, n_inner: int) -> dict:
+    """Realised sample mean and std of the inner standard-normal draws, per random parameter
+    (attributes ``inner_draw_mean_<name>``, ``inner_draw_std_<name>``).
+
+    A diagnostic of the HSM's own sampling error: every HSM std is, to first order, the exact
+    std times the realised std of its dominant draw column (common random numbers make this
+    error the same at every time and outer sample). The draws are regenerated as
+    :func:`vbi.uq.hybrid.hsm` makes them: ``standard_normal(n_inner, len(random), seed)``,
+    columns in the order of the case's ``random`` section.
+    """
+    from vbi.uq.sampling import standard_normal
+
+    names = list(case.get("random") or {})
+    z = standard_normal(n_inner, len(names), int(case.get("seed", 0)))
+    out = {}
+    for j, k in enumerate(names):
+        out[f"inner_draw_mean_{k}"] = float(z[:, j].mean())
+        out[f"inner_draw_std_{k}"] = float(z[:, j].std(ddof=1))
+    return out
+
+
 def run_shard(case: dict, case_id: str, shard, out_path, logger) -> None:
     from vbi.io import write_dataset
     from vbi.methods import run_method
 
     t0 = time.perf_counter()
     ds = run_method(case, "hsm", case_id=case_id, shard=(int(shard[0]), int(shard[1])))
+    ds.attrs.update(inner_draw_moments(case, int(ds.attrs["samples_hsm_inner"])))
     write_dataset(ds, out_path)
     logger.info("%s: HSM shard %s of %s (outer %s x inner %s, superposition %s) -> %s, %.2f s",
                 case_id, shard[0], shard[1], ds.attrs.get("samples_hsm_outer"),

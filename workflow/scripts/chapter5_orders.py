@@ -20,6 +20,7 @@ import sys
 from pathlib import Path
 
 import numpy as np
+from chapter5_table import inner_draws
 from wfutil import load_results, run_logged, setup_logging
 
 from vbi.report import atomic_write_text, markdown_table, nearest_index, pct_diff, write_csv
@@ -27,7 +28,8 @@ from vbi.report import atomic_write_text, markdown_table, nearest_index, pct_dif
 COLUMNS = [
     "case", "contact", "quantity", "bound", "time_s", "unit", "ripm", "ripm2", "hsm",
     "hsm_mc_se_pct", "ripm_vs_hsm_pct", "ripm2_vs_hsm_pct", "closer_to_hsm",
-    "samples_hsm_outer", "samples_hsm_inner", "vbi_version", "config_sha256", "seed",
+    "samples_hsm_outer", "samples_hsm_inner", "hsm_inner_draw_std", "vbi_version",
+    "config_sha256", "seed",
 ]
 
 
@@ -60,7 +62,8 @@ def build_rows(spec: dict, res: dict, vbi_version: str) -> list[dict]:
                         else None, ripm_vs_hsm_pct=d1, ripm2_vs_hsm_pct=d2,
                         closer_to_hsm=closer,
                         samples_hsm_outer=int(hsm.attrs.get("samples_hsm_outer", 0)),
-                        samples_hsm_inner=n, vbi_version=vbi_version,
+                        samples_hsm_inner=n, hsm_inner_draw_std=inner_draws(hsm),
+                        vbi_version=vbi_version,
                         config_sha256=spec["config_sha256"],
                         seed=";".join(map(str, spec["seed"]))))
     return rows
@@ -79,7 +82,7 @@ def _absmean(xs):
 def render_markdown(spec: dict, rows: list[dict]) -> str:
     header = ["case", "contact", "HSM size", "quantity", "max abs RIPM vs HSM",
               "max abs RIPM2 vs HSM", "mean abs RIPM vs HSM", "mean abs RIPM2 vs HSM",
-              "RIPM2 closer", "typical HSM s.e."]
+              "RIPM2 closer", "typical HSM s.e.", "inner draw std"]
     body = []
     for case, info in spec["info"].items():
         for q in ("mean", "std"):
@@ -91,7 +94,8 @@ def render_markdown(spec: dict, rows: list[dict]) -> str:
                          f"{_absmean(r['ripm_vs_hsm_pct'] for r in rs):.2f} %",
                          f"{_absmean(r['ripm2_vs_hsm_pct'] for r in rs):.2f} %",
                          f"{sum(r['closer_to_hsm'] == 'ripm2' for r in rs)} of {len(rs)}",
-                         f"{float(np.median([r['hsm_mc_se_pct'] for r in rs])):.2f} %"])
+                         f"{float(np.median([r['hsm_mc_se_pct'] for r in rs])):.2f} %",
+                         rs[0]["hsm_inner_draw_std"]])
     detail_header = ["case", "quantity", "bound", "t (s)", "RIPM", "RIPM2", "HSM",
                      "RIPM vs HSM", "RIPM2 vs HSM", "HSM s.e."]
     detail = [[f"`{r['case']}`", r["quantity"], r["bound"], f"{r['time_s']:g}",
@@ -109,7 +113,11 @@ def render_markdown(spec: dict, rows: list[dict]) -> str:
         "DDM). HSM: nested simulation of the coupled FE model (same outer vertices, inner "
         "Monte Carlo). Differences 100 (a - HSM) / HSM; `HSM s.e.` is the Monte Carlo "
         "standard error of the HSM bound in per cent of it: differences within about two "
-        "standard errors cannot separate the methods.", "",
+        "standard errors cannot separate the methods. `inner draw std`: the realised sample "
+        "std of the HSM's standardised inner draws per random parameter; with common random "
+        "numbers every HSM std carries this factor at every time (e.g. 0.969 makes the HSM "
+        "std about 3 % low wherever that parameter dominates), so a constant offset of that "
+        "size is HSM sampling error, not RIPM error.", "",
         markdown_table(header, body),
         "## Every time and bound", "",
         markdown_table(detail_header, detail),

@@ -42,7 +42,8 @@ COLUMNS = [
     "axles_ripm", "axles_hsm", "axles_ripm_vs_hsm_pct", "axles_ripm2",
     "axles_ripm_vs_thesis_pct", "axles_hsm_vs_thesis_pct",
     "note", "vbi_version", "config_sha256", "seed", "samples_hsm_outer", "samples_hsm_inner",
-    "axles_samples_hsm_outer", "axles_samples_hsm_inner",
+    "hsm_inner_draw_std", "axles_samples_hsm_outer", "axles_samples_hsm_inner",
+    "axles_hsm_inner_draw_std",
 ]
 BOUNDS = ("upper", "lower")  # the thesis's order
 _FLIP = {"upper": "lower", "lower": "upper"}
@@ -76,6 +77,13 @@ def _value(ds, var, t):
     return float(ds[var].values[nearest_index(list(map(float, times)), t, 0.5 * dt + 1e-9)])
 
 
+def inner_draws(hsm) -> str:
+    """``"E=0.9689; rho=1.0328"``: realised std of the HSM's standardised inner draws."""
+    pre = "inner_draw_std_"
+    return "; ".join(f"{k[len(pre):]}={float(v):.4f}" for k, v in sorted(hsm.attrs.items())
+                     if k.startswith(pre))
+
+
 def _se(hsm, q, b, t):
     """Monte Carlo standard error of an HSM bound (normal approximation): the inner-sample
     mean's ``std / sqrt(n)`` (with the largest inner std) or the std's
@@ -97,10 +105,12 @@ def build_rows(spec: dict, res: dict, vbi_version: str) -> list[dict]:
     common = dict(table=spec["thesis"], quantity=q, unit="m", vbi_version=vbi_version,
                   config_sha256=spec["config_sha256"], seed=";".join(map(str, spec["seed"])),
                   samples_hsm_outer=int(hsm.attrs.get("samples_hsm_outer", 0)),
-                  samples_hsm_inner=int(hsm.attrs.get("samples_hsm_inner", 0)))
+                  samples_hsm_inner=int(hsm.attrs.get("samples_hsm_inner", 0)),
+                  hsm_inner_draw_std=inner_draws(hsm))
     if ax is not None:
         common.update(axles_samples_hsm_outer=int(ax["hsm"].attrs.get("samples_hsm_outer", 0)),
-                      axles_samples_hsm_inner=int(ax["hsm"].attrs.get("samples_hsm_inner", 0)))
+                      axles_samples_hsm_inner=int(ax["hsm"].attrs.get("samples_hsm_inner", 0)),
+                      axles_hsm_inner_draw_std=inner_draws(ax["hsm"]))
     rows = []
     for t in spec["times"]:
         for b in BOUNDS:
@@ -212,7 +222,12 @@ def render_markdown(spec: dict, rows: list[dict]) -> str:
         f"interior points) x {r0['samples_hsm_inner']} inner samples"
         + (f"; two-axle twin {r0.get('axles_samples_hsm_outer')} x "
            f"{r0.get('axles_samples_hsm_inner')}" if has_ax else "")
-        + " (the thesis: not stated for Chapter 5, 10,000 x 10,000 in Chapter 4). "
+        + " (the thesis: not stated for Chapter 5, 10,000 x 10,000 in Chapter 4). The "
+        "realised std of the HSM's standardised inner draws (exactly 1 for an infinite "
+        f"sample) is {r0['hsm_inner_draw_std']}"
+        + (f" (two-axle twin: {r0['axles_hsm_inner_draw_std']})" if has_ax else "")
+        + ": with common random numbers every HSM std carries this sampling factor at every "
+        "time, which explains systematic RIPM vs HSM offsets of a few per cent. "
         f"Wall time (this machine): RIPM {wall['ripm']:.3g} s, RIPM2 {wall['ripm2']:.3g} s, "
         f"HSM {wall['hsm']:.3g} s"
         + (f"; two-axle: RIPM {wall['axles_ripm']:.3g} s, RIPM2 {wall['axles_ripm2']:.3g} s, "
