@@ -87,7 +87,7 @@ def test_dataset_values_are_the_methods_results(datasets):
     model = build_model(CASE)
     assert_allclose(datasets["deterministic"]["deflection"].values, model.response()[0])
     assert datasets["deterministic"]["deflection"].max() > 0  # positive downward
-    sig = {k: 0.05 * model.nominal[k] for k in CASE["random"]}
+    sig = {k: 0.05 * model.nominal[k] for k in sorted(CASE["random"])}  # as run_method
     r = mcsm(model, sig, n=400, seed=3)
     for f in ("mean", "std", "mean_se", "std_se"):
         assert_allclose(datasets["mcsm"][f].values, getattr(r, f), rtol=1e-13, atol=0)
