@@ -249,7 +249,8 @@ def ch5_table_spec(wildcards):
     t = wildcards.table
     cases = _ch5_table_cases(t)
     return dict(CH5_TABLES[t], name=t, axles=_ch5_axles(t),
-                times=CH5[CH5_TABLES[t]["case"]]["times"], info=ch5_case_info(cases), config_sha256=sections_sha256("chapter5", cases),
+                times=CH5[CH5_TABLES[t]["case"]]["times"], info=ch5_case_info(cases),
+                config_sha256=sections_sha256("chapter5", cases),
                 seed=sorted({CH5[c]["seed"] for c in cases}))
 
 
@@ -260,7 +261,8 @@ def ch5_comparison_inputs(wildcards):
 
 def ch5_comparison_spec(wildcards):
     return dict(info=ch5_case_info(list(CH5)),
-                config_sha256=sections_sha256("chapter5", list(CH5)), seed=sorted({CH5[c]["seed"] for c in CH5}))
+                config_sha256=sections_sha256("chapter5", list(CH5)),
+                seed=sorted({CH5[c]["seed"] for c in CH5}))
 
 
 def ch5_orders_inputs(wildcards):
