@@ -62,3 +62,26 @@ def workflow_case(case: dict) -> dict:
 
     return {k: v for k, v in json.loads(canonical_json(case)).items()
             if k not in ("label", "thesis")}
+
+
+def table_script_entry(namespace, make_table, name) -> None:
+    """Entry point shared by the table scripts, whose ``make_table(spec, input_paths,
+    csv_path, md_path, vbi_version)`` all take the same arguments: under Snakemake (the
+    ``snakemake`` object in the script's globals) or from the command line
+    (``script.py SPEC.json OUT.csv OUT.md INPUT...`` for debugging)."""
+    import json
+    import sys
+    from pathlib import Path
+
+    smk = namespace.get("snakemake")
+    if smk is not None:
+        logger = setup_logging(smk.log[0] if smk.log else None, name)
+        logger.info("spec: %s", json.dumps(dict(smk.params.spec), sort_keys=True))
+        run_logged(logger, make_table, dict(smk.params.spec), list(smk.input),
+                   smk.output.csv, smk.output.md, smk.params.vbi_version)
+    elif namespace.get("__name__") == "__main__":
+        import vbi
+
+        spec_file, csv_path, md_path, *paths = sys.argv[1:]
+        make_table(json.loads(Path(spec_file).read_text()), paths, csv_path, md_path,
+                   vbi.__version__)
