@@ -181,3 +181,42 @@ def test_another_seed_gives_another_mc_result():
     b = run_method(other, "mcsm", case_id="c")
     assert a.attrs["config_sha256"] != b.attrs["config_sha256"]
     assert not np.array_equal(a["mean"].values, b["mean"].values)
+
+
+def test_orphaned_temporaries_of_dead_writers_are_removed(tmp_path):
+    """A writer killed outright (SIGKILL) leaves its temporary; remove_orphans deletes exactly
+    those of this host whose process is gone, never a running writer's or another host's."""
+    import socket
+    import subprocess
+    import sys
+
+    from vbi._atomic import _host, remove_orphans
+
+    dead = subprocess.run([sys.executable, "-c", "import os; print(os.getpid())"],
+                          capture_output=True, text=True, check=True)
+    dead_pid = int(dead.stdout)
+    host = _host()
+    sub = tmp_path / "chapter2" / "case"
+    sub.mkdir(parents=True)
+    orphan = sub / f".mcsm.nc.{host}.{dead_pid}.abc123.tmp"
+    running = sub / f".rvfmm.nc.{host}.{os.getpid()}.def456.tmp"
+    elsewhere = sub / f".rvfmm2.nc.other-node.{dead_pid}.ghi789.tmp"
+    unrelated = sub / ".notes.tmp"
+    for p in (orphan, running, elsewhere, unrelated):
+        p.write_text("partial")
+    assert remove_orphans(tmp_path) == [orphan]
+    assert not orphan.exists() and running.exists() and elsewhere.exists()
+    assert unrelated.exists()
+    assert "." not in host and host == socket.gethostname().replace(".", "-")
+
+
+def test_temporary_names_are_recognised_as_this_writers(tmp_path):
+    """atomic_path names its temporary after this host and process: while the block runs,
+    remove_orphans keeps it; a killed block (KeyboardInterrupt) removes it itself."""
+    from vbi._atomic import atomic_path, remove_orphans
+
+    with pytest.raises(KeyboardInterrupt), atomic_path(tmp_path / "x.nc") as tmp:
+        tmp.write_text("half")
+        assert remove_orphans(tmp_path) == [] and tmp.exists()
+        raise KeyboardInterrupt
+    assert list(tmp_path.iterdir()) == []

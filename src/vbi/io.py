@@ -5,7 +5,6 @@ from __future__ import annotations
 import hashlib
 import json
 import os
-import tempfile
 from collections.abc import Mapping
 from pathlib import Path
 
@@ -13,6 +12,7 @@ import numpy as np
 import xarray as xr
 
 import vbi
+from vbi._atomic import atomic_path
 
 ENGINE = "netcdf4"
 
@@ -93,19 +93,12 @@ def make_dataset(time: np.ndarray, data: Mapping[str, object], *, method: str, c
 
 
 def write_dataset(ds: xr.Dataset, path: str | os.PathLike) -> Path:
-    """Write ``ds`` to ``path`` atomically: a temporary file in the same directory, then
-    ``os.replace``, so an interrupted write never leaves a partial ``path``."""
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
-    os.close(fd)
-    try:
+    """Write ``ds`` to ``path`` atomically (:func:`vbi._atomic.atomic_path`: a temporary file
+    in the same directory, then ``os.replace``), so an interrupted write never leaves a partial
+    ``path``."""
+    with atomic_path(path) as tmp:
         ds.to_netcdf(tmp, engine=ENGINE)
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
-    return path
+    return Path(path)
 
 
 class StaleOutputError(RuntimeError):

@@ -12,12 +12,13 @@ carries its unit; legends name the method and the Monte Carlo sample count.
 from __future__ import annotations
 
 import os
-import tempfile
 from pathlib import Path
 
 import numpy as np
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
+
+from vbi._atomic import atomic_path
 
 __all__ = ["new_figure", "save_figure", "plot_method_lines", "STYLE", "MM"]
 
@@ -58,15 +59,8 @@ def new_figure(nrows: int = 1, ncols: int = 1, *, width: float = 6.4, height: fl
 
 
 def _atomic_savefig(fig: Figure, path: Path, fmt: str, metadata: dict) -> None:
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
-    os.close(fd)
-    try:
+    with atomic_path(path) as tmp:
         fig.savefig(tmp, format=fmt, dpi=150, metadata=metadata)
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
 
 
 def save_figure(fig: Figure, png: str | os.PathLike, pdf: str | os.PathLike | None = None,

@@ -14,10 +14,11 @@ import csv
 import io
 import math
 import os
-import tempfile
 from collections.abc import Iterable, Mapping, Sequence
 from importlib import resources
 from pathlib import Path
+
+from vbi._atomic import atomic_path
 
 __all__ = ["thesis_rows", "thesis_values", "thesis_bounds", "thesis_compute_times", "pct_diff",
            "fmt_sig", "atomic_write_text", "write_csv", "markdown_table", "nearest_index"]
@@ -130,17 +131,9 @@ def nearest_index(times: Sequence[float], t: float, tol: float) -> int:
 
 def atomic_write_text(path: str | os.PathLike, text: str) -> Path:
     """Write ``text`` to ``path`` through a temporary file and :func:`os.replace`."""
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8", newline="") as fh:
-            fh.write(text)
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
-    return path
+    with atomic_path(path) as tmp:
+        tmp.write_text(text, encoding="utf-8", newline="")
+    return Path(path)
 
 
 def _cell(v) -> str:
