@@ -17,3 +17,16 @@ def half_car_case():
     """Table 3.2 / 4.1 half car on the Chapter 3-4 bridge (quick: 5 modes, dt = 0.02 s)."""
     return dict(vehicle=dict(HALF_CAR), bridge=dict(BRIDGE_3), speed=10.0, x=20.0, dt=0.02,
                 seed=7)
+
+
+@pytest.fixture(scope="session")
+def quick_all(tmp_path_factory):
+    """One ``snakemake -j2 all`` run on config/quick.yaml in a temporary directory (every
+    chapter end to end), shared by the workflow tests: ``(workdir, config)``."""
+    from wfhelpers import snakemake, write_config
+
+    work = tmp_path_factory.mktemp("quick_all")
+    cfg = write_config(work / "cfg.yaml")
+    r = snakemake(work, "-j2", "all", timeout=2400)
+    assert r.returncode == 0, r.stderr[-4000:]
+    return work, cfg

@@ -2,12 +2,10 @@
 
 import os
 import subprocess
-import sys
-from pathlib import Path
 
 import yaml
+from wfhelpers import REPO, snakemake_command
 
-REPO = Path(__file__).resolve().parents[1]
 PROFILE = REPO / "workflow" / "profiles" / "slurm"
 
 
@@ -19,9 +17,7 @@ def test_slurm_profile_selects_the_executor_and_resources():
 
 def test_slurm_profile_dry_run_plans_every_chapter(tmp_path):
     (tmp_path / "cfg.yaml").write_text((REPO / "config" / "quick.yaml").read_text())
-    cmd = [sys.executable, "-m", "snakemake", "--snakefile", str(REPO / "Snakefile"),
-           "--directory", str(tmp_path), "--configfile", str(tmp_path / "cfg.yaml"),
-           "--workflow-profile", str(PROFILE), "-n", "all"]
+    cmd = snakemake_command(tmp_path, "--workflow-profile", str(PROFILE), "-n", "all")
     r = subprocess.run(cmd, capture_output=True, text=True, timeout=300,
                        env=dict(os.environ, MPLBACKEND="Agg"))
     out = r.stdout + r.stderr

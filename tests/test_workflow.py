@@ -1,23 +1,16 @@
 """The Snakemake workflow end to end, on config/quick.yaml (SPEC.md: outputs, caching, bad input).
 
-Every run uses ``python -m snakemake --snakefile <repo>/Snakefile --directory <tmp>
---configfile <tmp>/cfg.yaml`` so nothing is written into the repository.
+The end-to-end tests read the one ``snakemake -j2 all`` run of conftest.py's ``quick_all``;
+every run happens in a temporary directory (tests/wfhelpers.py), never in the repository.
 """
 
 import csv
-import os
-import re
-import subprocess
-import sys
-from pathlib import Path
 
 import numpy as np
 import pytest
 import xarray as xr
-import yaml
+from wfhelpers import QUICK, REPO, planned_jobs, snakemake, write_config
 
-REPO = Path(__file__).resolve().parents[1]
-QUICK = REPO / "config" / "quick.yaml"
 CH2 = "results/chapter2"
 
 VARIABLES = {
@@ -37,42 +30,10 @@ COMPARISON_COLUMNS = {"case", "decoupled_max_m", "decoupled_t_max_s", "coupled_m
                       "coupled_t_max_s", "max_rel_diff_pct"}
 
 
-def snakemake(workdir: Path, *args, configfile: str = "cfg.yaml", timeout: float = 600):
-    """Run Snakemake on the repo's Snakefile in ``workdir``; return the CompletedProcess."""
-    cmd = [sys.executable, "-m", "snakemake", "--snakefile", str(REPO / "Snakefile"),
-           "--directory", str(workdir), "--configfile", str(workdir / configfile), *args]
-    env = dict(os.environ, MPLBACKEND="Agg")
-    return subprocess.run(cmd, cwd=workdir, capture_output=True, text=True, timeout=timeout,
-                          env=env)
-
-
-def write_config(path: Path, edit=None) -> dict:
-    cfg = yaml.safe_load(QUICK.read_text())
-    if edit:
-        edit(cfg)
-    path.write_text(yaml.safe_dump(cfg, sort_keys=False))
-    return cfg
-
-
-def planned_jobs(output: str) -> list[tuple[str, str]]:
-    """``[(rule, wildcards)]`` of the jobs a dry run prints (``rule x:`` / ``localrule x:``)."""
-    jobs = []
-    for block in re.split(r"\n(?=(?:local)?rule \w+:)", "\n" + output):
-        m = re.match(r"(?:local)?rule (\w+):", block)
-        if m:
-            w = re.search(r"^\s+wildcards: (.*)$", block, re.M)
-            jobs.append((m.group(1), w.group(1).strip() if w else ""))
-    return jobs
-
-
 @pytest.fixture(scope="module")
-def quick_run(tmp_path_factory):
-    """One full ``chapter2`` run on the quick config, shared by the tests below."""
-    work = tmp_path_factory.mktemp("quick")
-    cfg = write_config(work / "cfg.yaml")
-    r = snakemake(work, "-j2", "chapter2")
-    assert r.returncode == 0, r.stderr[-4000:]
-    return work, cfg
+def quick_run(quick_all):
+    """The ``all`` run on the quick config (conftest.py), shared by the tests below."""
+    return quick_all
 
 
 @pytest.mark.slow

@@ -1,8 +1,8 @@
 """The Chapter 3 and 4 workflow end to end on config/quick.yaml (SPEC.md: outputs, caching),
 the exact merge of sharded HSM runs, and the caching contract of both chapters.
 
-Every run uses ``python -m snakemake --snakefile <repo>/Snakefile --directory <tmp>
---configfile <tmp>/cfg.yaml`` so nothing is written into the repository.
+The end-to-end tests read the one ``snakemake -j2 all`` run of conftest.py's ``quick_all``;
+every run happens in a temporary directory (tests/wfhelpers.py), never in the repository.
 """
 
 import copy
@@ -11,7 +11,7 @@ import csv
 import numpy as np
 import pytest
 import xarray as xr
-from test_workflow import REPO, planned_jobs, snakemake, write_config
+from wfhelpers import REPO, planned_jobs, snakemake, write_config
 
 CH3 = "results/chapter3"
 CH4 = "results/chapter4"
@@ -64,13 +64,9 @@ def _check_figure(png, pdf):
 
 
 @pytest.fixture(scope="module")
-def quick_run(tmp_path_factory):
-    """One ``chapter3 chapter4`` run on the quick config, shared by the tests below."""
-    work = tmp_path_factory.mktemp("quick34")
-    cfg = write_config(work / "cfg.yaml")
-    r = snakemake(work, "-j2", "chapter3", "chapter4")
-    assert r.returncode == 0, r.stderr[-4000:]
-    return work, cfg
+def quick_run(quick_all):
+    """The ``all`` run on the quick config (conftest.py), shared by the tests below."""
+    return quick_all
 
 
 @pytest.mark.slow
@@ -219,15 +215,18 @@ def test_caching(quick_run):
         ("chapter4", ""),
         # chapter 3, table3_4_icr0.05 (m1): its group's job and what reads the group's files
         ("solve_chapter3_table3_4", ""),
-        ("chapter3_tables", ""),
-        ("chapter3_convergence", ""),  # Fig 3.6 reads table3_4_icr0.1, rewritten by the group
+        ("chapter3_table", "table=table_3_4"),
         ("chapter3_figure", "figure=fig_3_3"),
         ("chapter3_figure", "figure=fig_3_4"),
+        ("chapter3_figure", "figure=fig_3_6"),  # reads table3_4_icr0.1, rewritten by the group
         ("chapter3_figure", "figure=fig_3_13"),
         ("chapter3_errata", ""),
         ("chapter3", ""),
-        # chapter 3, table3_10_icr0.1 relabelled: re-rendered (Fig 3.5), not recomputed
+        # chapter 3, table3_10_icr0.1 relabelled: what shows its label is re-rendered (Figs
+        # 3.5 and 3.12, Table 3.10), nothing is recomputed
         ("chapter3_figure", "figure=fig_3_5"),
+        ("chapter3_figure", "figure=fig_3_12"),
+        ("chapter3_table", "table=table_3_10"),
     ]
     assert sorted(jobs) == sorted(expected), jobs
 

@@ -1,8 +1,8 @@
 """The Chapter 5 workflow end to end, on config/quick.yaml (SPEC.md: outputs, caching), and the
 exact merge of HSM shards.
 
-Every run uses ``python -m snakemake --snakefile <repo>/Snakefile --directory <tmp>
---configfile <tmp>/cfg.yaml`` so nothing is written into the repository.
+The end-to-end tests read the one ``snakemake -j2 all`` run of conftest.py's ``quick_all``;
+every run happens in a temporary directory (tests/wfhelpers.py), never in the repository.
 """
 
 import csv
@@ -17,7 +17,7 @@ import yaml
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "workflow" / "scripts"))
 
-from test_workflow import QUICK, REPO, planned_jobs, snakemake, write_config  # noqa: E402
+from wfhelpers import QUICK, REPO, planned_jobs, snakemake, write_config  # noqa: E402
 
 CH5 = "results/chapter5"
 HYBRID = {"mean_lower", "mean_upper", "std_lower", "std_upper"}
@@ -46,13 +46,9 @@ def _cases():
 
 
 @pytest.fixture(scope="module")
-def ch5_run(tmp_path_factory):
-    """One full ``chapter5`` run on the quick config, shared by the tests below."""
-    work = tmp_path_factory.mktemp("quick5")
-    cfg = write_config(work / "cfg.yaml")
-    r = snakemake(work, "-j2", "chapter5")
-    assert r.returncode == 0, r.stderr[-4000:]
-    return work, cfg
+def ch5_run(quick_all):
+    """The ``all`` run on the quick config (conftest.py), shared by the tests below."""
+    return quick_all
 
 
 @pytest.mark.slow

@@ -145,6 +145,30 @@ def comparison_spec(wildcards):
                 seed=sorted({CH2[c]["seed"] for c in CH2}))
 
 
+def ch2_figure_caption(wildcards):
+    spec = FIGURES[wildcards.figure]
+    return report_caption("chapter2", spec["title"], spec["cases"],
+                          "Ours: decoupled modal solution (Eqs 2.26-2.29) with RVFMM first and "
+                          "second order and MCSM; the fully coupled response "
+                          "where drawn. Differences to the thesis: ERRATA.md of the chapter.")
+
+
+def ch2_table_caption(wildcards):
+    spec = TABLES[wildcards.table]
+    n = wildcards.table[len("table_"):].replace("_", ".")
+    return report_caption("chapter2", f"Table {n}: std of the midspan deflection at t = "
+                          f"{', '.join(map(str, TABLE_TIMES))} s, thesis caption "
+                          f"{spec['printed']}", [spec["case"]],
+                          f"Read as {spec['read']}. Ours (RVFMM, RVFMM2, MCSM with its standard "
+                          "error) beside the thesis's RVFMM and MCSM, differences in %.")
+
+
+def ch2_comparison_caption(wildcards):
+    return report_caption("chapter2", "Decoupled (the thesis's model) vs fully coupled VBI: "
+                          "maximum midspan deflection and its time, every Chapter 2 case",
+                          list(CH2), "Ours, beyond the thesis (no thesis table).")
+
+
 def _any_wildcard(names):
     return "|".join(re.escape(n) for n in names) or "(?!x)x"
 
@@ -162,10 +186,11 @@ rule chapter2_figure:
     input:
         figure_inputs,
     output:
-        png=f"{CH2_DIR}/figures/{{figure}}.png",
+        png=in_report(f"{CH2_DIR}/figures/{{figure}}.png", "chapter2", "Figures"),
         pdf=f"{CH2_DIR}/figures/{{figure}}.pdf",
     params:
         spec=figure_spec,
+        caption=ch2_figure_caption,
         vbi_version=VBI_VERSION,
     wildcard_constraints:
         figure=_any_wildcard(CH2_FIGURES),
@@ -180,10 +205,11 @@ rule chapter2_table:
     input:
         table_inputs,
     output:
-        csv=f"{CH2_DIR}/tables/{{table}}.csv",
+        csv=in_report(f"{CH2_DIR}/tables/{{table}}.csv", "chapter2", "Tables"),
         md=f"{CH2_DIR}/tables/{{table}}.md",
     params:
         spec=table_spec,
+        caption=ch2_table_caption,
         vbi_version=VBI_VERSION,
     wildcard_constraints:
         table=_any_wildcard(CH2_TABLES),
@@ -198,10 +224,11 @@ rule chapter2_coupled_vs_decoupled:
     input:
         comparison_inputs,
     output:
-        csv=f"{CH2_DIR}/tables/coupled_vs_decoupled.csv",
+        csv=in_report(f"{CH2_DIR}/tables/coupled_vs_decoupled.csv", "chapter2", "Tables"),
         md=f"{CH2_DIR}/tables/coupled_vs_decoupled.md",
     params:
         spec=comparison_spec,
+        caption=ch2_comparison_caption,
         vbi_version=VBI_VERSION,
     log:
         "results/logs/chapter2/tables/coupled_vs_decoupled.log",
@@ -215,8 +242,9 @@ rule chapter2_errata:
         tables=expand(f"{CH2_DIR}/tables/{{table}}.csv", table=CH2_TABLES),
         comparison=f"{CH2_DIR}/tables/coupled_vs_decoupled.csv",
     output:
-        f"{CH2_DIR}/ERRATA.md",
+        in_report(f"{CH2_DIR}/ERRATA.md", "chapter2", "Errata"),
     params:
+        caption=errata_caption("chapter2"),
         vbi_version=VBI_VERSION,
     log:
         "results/logs/chapter2/errata.log",

@@ -9,9 +9,8 @@
 # label/thesis) and vbi_version, so editing one case reruns its group's job and what is built
 # from that group's files, nothing else.
 #
-# Renderers: the eight tables are written by one job (chapter3_tables) and Figs 3.6-3.12 by one
-# job (chapter3_convergence), for the same start-up reason; Figs 3.3, 3.4, 3.5, 3.13 have one
-# job each (chapter3_figure).
+# Renderers: one job per table (chapter3_table) and per figure (chapter3_figure), so that each
+# product has its own caption in the report and reruns only when its own cases change.
 #
 # The thesis does not state the evaluation time of Tables 3.3-3.10; workflow/scripts/
 # chapter3_solve.py defines two rules, (a) the nominal peak and (b) the first time the nominal
@@ -130,14 +129,12 @@ CH3_TABLE_LIST = [t for t in CH3_TABLES if ch3_table_cases(t)]
 
 
 def ch3_table_inputs(wildcards):
-    out = []
-    for t in CH3_TABLE_LIST:
-        need = CH3_TABLE_FILES[CH3_TABLES[t]["kind"]]
-        out += [result("chapter3", c, m) for c in ch3_table_cases(t) for m in need]
-    return list(dict.fromkeys(out))
+    need = CH3_TABLE_FILES[CH3_TABLES[wildcards.table]["kind"]]
+    return [result("chapter3", c, m) for c in ch3_table_cases(wildcards.table) for m in need]
 
 
-def ch3_table_spec(t):
+def ch3_table_spec(wildcards):
+    t = wildcards.table
     cases = ch3_table_cases(t)
     spec = dict(CH3_TABLES[t], name=t, thesis=t[len("table_"):].replace("_", "."))
     spec["cases"] = ch3_case_info(cases)
@@ -190,33 +187,37 @@ if CH3 and _ch3_skipped:
           "config)", file=sys.stderr)
 
 
-#: Figs 3.6-3.12 (LHNPSO convergence) are drawn by one job: seven small figures, one start-up
-CH3_CONVERGENCE = [f for f in CH3_FIGURE_LIST if CH3_FIGURES[f]["kind"] == "convergence"]
-CH3_SINGLE_FIGURES = [f for f in CH3_FIGURE_LIST if f not in CH3_CONVERGENCE]
-
-
-def _ch3_figure_files(figure):
-    spec = CH3_FIGURES[figure]
-    return [result("chapter3", c, m) for c in ch3_figure_cases(figure) for m in spec["files"]]
-
-
 def ch3_figure_inputs(wildcards):
-    return _ch3_figure_files(wildcards.figure)
+    spec = CH3_FIGURES[wildcards.figure]
+    return [result("chapter3", c, m) for c in ch3_figure_cases(wildcards.figure)
+            for m in spec["files"]]
 
 
-def ch3_convergence_inputs(wildcards):
-    return list(dict.fromkeys(p for f in CH3_CONVERGENCE for p in _ch3_figure_files(f)))
-
-
-def _ch3_figure_spec(figure):
-    spec = dict(CH3_FIGURES[figure], name=figure)
-    spec["cases"] = ch3_case_info(ch3_figure_cases(figure))
+def ch3_figure_spec(wildcards):
+    spec = dict(CH3_FIGURES[wildcards.figure], name=wildcards.figure)
+    spec["cases"] = ch3_case_info(ch3_figure_cases(wildcards.figure))
     spec["thesis_midpoint"] = THESIS_MIDPOINT
     return spec
 
 
-def ch3_figure_spec(wildcards):
-    return _ch3_figure_spec(wildcards.figure)
+_CH3_METHODS = "IAM (Eqs 3.5-3.6, first order), the vertex method, LHNPSO and uniform MC"
+
+
+def ch3_figure_caption(wildcards):
+    return report_caption("chapter3", CH3_FIGURES[wildcards.figure]["title"],
+                          ch3_figure_cases(wildcards.figure),
+                          f"Ours: {_CH3_METHODS}, as drawn; decoupled modal solution. "
+                          "Differences to the thesis: ERRATA.md of the chapter.")
+
+
+def ch3_table_caption(wildcards):
+    spec = CH3_TABLES[wildcards.table]
+    n = wildcards.table[len("table_"):].replace("_", ".")
+    return report_caption("chapter3", f"Table {n}: bounds of the midspan deflection, interval "
+                          f"{spec['printed']}", ch3_table_cases(wildcards.table),
+                          f"Ours ({_CH3_METHODS} where the table has it) beside the thesis's "
+                          "values, at both evaluation rules (nominal peak; nominal = the "
+                          "thesis's midpoint 6.038 mm), single-point and axle loads.")
 
 
 # -- ERRATA ---------------------------------------------------------------------------------
@@ -241,56 +242,43 @@ def ch3_errata_spec(wildcards):
 localrules:
     chapter3,
     chapter3_figure,
-    chapter3_convergence,
-    chapter3_tables,
+    chapter3_table,
     chapter3_errata,
 
 
-rule chapter3_tables:
-    """Tables 3.3-3.10 at both evaluation rules, single-point and axle loads, ours vs thesis
-    (one job for the eight tables: each takes well under its ~2 s of start-up)."""
+rule chapter3_table:
+    """One of Tables 3.3-3.10 at both evaluation rules, single-point and axle loads, ours vs
+    thesis."""
     input:
         ch3_table_inputs,
     output:
-        **{f"{t}_{ext}": f"{CH3_DIR}/tables/{t}.{ext}" for t in CH3_TABLE_LIST
-           for ext in ("csv", "md")},
+        csv=in_report(f"{CH3_DIR}/tables/{{table}}.csv", "chapter3", "Tables"),
+        md=f"{CH3_DIR}/tables/{{table}}.md",
     params:
-        specs={t: ch3_table_spec(t) for t in CH3_TABLE_LIST},
+        spec=ch3_table_spec,
+        caption=ch3_table_caption,
         vbi_version=VBI_VERSION,
+    wildcard_constraints:
+        table=_any_wildcard(CH3_TABLE_LIST),
     log:
-        "results/logs/chapter3/tables.log",
+        "results/logs/chapter3/tables/{table}.log",
     script:
         "../scripts/chapter3_table.py"
 
 
-rule chapter3_convergence:
-    """Figs 3.6-3.12: LHNPSO convergence histories, PNG + PDF, one job for the seven."""
-    input:
-        ch3_convergence_inputs,
-    output:
-        **{f"{f}_{ext}": f"{CH3_DIR}/figures/{f}.{ext}" for f in CH3_CONVERGENCE
-           for ext in ("png", "pdf")},
-    params:
-        specs={f: _ch3_figure_spec(f) for f in CH3_CONVERGENCE},
-        vbi_version=VBI_VERSION,
-    log:
-        "results/logs/chapter3/figures/convergence.log",
-    script:
-        "../scripts/chapter3_figure.py"
-
-
 rule chapter3_figure:
-    """Figs 3.3, 3.4, 3.5 and 3.13, PNG + PDF (deterministic metadata)."""
+    """Figs 3.3-3.13, PNG + PDF (deterministic metadata)."""
     input:
         ch3_figure_inputs,
     output:
-        png=f"{CH3_DIR}/figures/{{figure}}.png",
+        png=in_report(f"{CH3_DIR}/figures/{{figure}}.png", "chapter3", "Figures"),
         pdf=f"{CH3_DIR}/figures/{{figure}}.pdf",
     params:
         spec=ch3_figure_spec,
+        caption=ch3_figure_caption,
         vbi_version=VBI_VERSION,
     wildcard_constraints:
-        figure=_any_wildcard(CH3_SINGLE_FIGURES),
+        figure=_any_wildcard(CH3_FIGURE_LIST),
     log:
         "results/logs/chapter3/figures/{figure}.log",
     script:
@@ -305,9 +293,10 @@ rule chapter3_errata:
         mc=[result("chapter3", c, m) for c in CH3_FIGURES["fig_3_5"]["cases"] if c in CH3
             and "mcsm_interval" in CH3[c]["methods"] for m in ("iam", "vertex", "mcsm_interval")],
     output:
-        f"{CH3_DIR}/ERRATA.md",
+        in_report(f"{CH3_DIR}/ERRATA.md", "chapter3", "Errata"),
     params:
         spec=ch3_errata_spec,
+        caption=errata_caption("chapter3"),
         vbi_version=VBI_VERSION,
     log:
         "results/logs/chapter3/errata.log",

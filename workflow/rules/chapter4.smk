@@ -265,6 +265,33 @@ def ch4_figure_spec(wildcards):
     return spec
 
 
+_CH4_NOTE = ("Ours: RIMM (first-order perturbation of the Gaussian rho, E, I; interval extremes "
+             "of m1, m2, m_v), HSM (outer interval x inner Monte Carlo), decoupled modal "
+             "solution. Differences to the thesis: ERRATA.md of the chapter.")
+
+
+def ch4_table_caption(wildcards):
+    spec = CH4_TABLES[wildcards.table]
+    return report_caption("chapter4", f"Table {spec['thesis']}: bounds of the {spec['quantity']} "
+                          f"of the midspan deflection at t = "
+                          f"{', '.join(f'{t:g}' for t in TABLE4_TIMES)} s, RIMM vs HSM",
+                          list(CH4_TABLE_CASES.values()),
+                          _CH4_NOTE + " Ours beside the thesis's RIMM and HSM, differences "
+                          "in %; the axle-load twin beside.")
+
+
+def ch4_comparison_caption(wildcards):
+    return report_caption("chapter4", "First-order RIMM vs optimised bounds (vertex, LHNPSO) vs "
+                          "HSM for the Table 4.2 case (ours, beyond the thesis)",
+                          list(CH4_TABLE_CASES.values()), _CH4_NOTE)
+
+
+def ch4_figure_caption(wildcards):
+    spec = CH4_FIGURES[wildcards.figure]
+    return report_caption("chapter4", spec["title"], list(dict.fromkeys(spec["panels"])),
+                          _CH4_NOTE + " Panels (a)-(h) as the thesis's caption.")
+
+
 #: cases whose files the ERRATA checks read (mean independent of COV, E vs I, COV scaling)
 CH4_ERRATA_CASES = [c for c in ("table4_2", "fig4_2h", "fig4_3b", "fig4_3c") if c in CH4]
 
@@ -287,10 +314,11 @@ rule chapter4_table:
     input:
         ch4_table_inputs,
     output:
-        csv=f"{CH4_DIR}/tables/{{table}}.csv",
+        csv=in_report(f"{CH4_DIR}/tables/{{table}}.csv", "chapter4", "Tables"),
         md=f"{CH4_DIR}/tables/{{table}}.md",
     params:
         spec=ch4_table_spec,
+        caption=ch4_table_caption,
         vbi_version=VBI_VERSION,
     wildcard_constraints:
         table=_any_wildcard(CH4_TABLE_LIST),
@@ -305,10 +333,11 @@ rule chapter4_comparison:
     input:
         ch4_comparison_inputs,
     output:
-        csv=f"{CH4_DIR}/tables/rimm_vs_optimised_vs_hsm.csv",
+        csv=in_report(f"{CH4_DIR}/tables/rimm_vs_optimised_vs_hsm.csv", "chapter4", "Tables"),
         md=f"{CH4_DIR}/tables/rimm_vs_optimised_vs_hsm.md",
     params:
         spec=ch4_comparison_spec,
+        caption=ch4_comparison_caption,
         vbi_version=VBI_VERSION,
     log:
         "results/logs/chapter4/tables/rimm_vs_optimised_vs_hsm.log",
@@ -321,10 +350,11 @@ rule chapter4_figure:
     input:
         ch4_figure_inputs,
     output:
-        png=f"{CH4_DIR}/figures/{{figure}}.png",
+        png=in_report(f"{CH4_DIR}/figures/{{figure}}.png", "chapter4", "Figures"),
         pdf=f"{CH4_DIR}/figures/{{figure}}.pdf",
     params:
         spec=ch4_figure_spec,
+        caption=ch4_figure_caption,
         vbi_version=VBI_VERSION,
     wildcard_constraints:
         figure=_any_wildcard(CH4_FIGURE_LIST),
@@ -341,9 +371,10 @@ rule chapter4_errata:
         comparison=f"{CH4_DIR}/tables/rimm_vs_optimised_vs_hsm.csv",
         results=[result("chapter4", c, m) for c in CH4_ERRATA_CASES for m in ("rimm", "hsm")],
     output:
-        f"{CH4_DIR}/ERRATA.md",
+        in_report(f"{CH4_DIR}/ERRATA.md", "chapter4", "Errata"),
     params:
         spec=ch4_errata_spec,
+        caption=errata_caption("chapter4"),
         vbi_version=VBI_VERSION,
     log:
         "results/logs/chapter4/errata.log",

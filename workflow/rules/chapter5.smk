@@ -345,6 +345,38 @@ def ch5_figure_spec(wildcards):
                 info=ch5_case_info(cases))
 
 
+_CH5_NOTE = ("Ours: RIPM (first order, Eq 5.48), RIPM2 (second order, ours), HSM (outer "
+             "interval x inner Monte Carlo of the coupled FE model), fully coupled Newmark "
+             "solution of the 50-element Hermite beam. Differences to the thesis: ERRATA.md of "
+             "the chapter.")
+
+
+def ch5_table_caption(wildcards):
+    spec = CH5_TABLES[wildcards.table]
+    return report_caption("chapter5", f"Table {spec['thesis']}: bounds of the {spec['caption']}",
+                          _ch5_table_cases(wildcards.table),
+                          _CH5_NOTE + " Ours beside the thesis's RIPM and HSM, differences in %; "
+                          "the two-axle twin beside.")
+
+
+def ch5_comparison_caption(wildcards):
+    return report_caption("chapter5", "FE coupled (Chapter 5) vs analytic decoupled and analytic "
+                          "coupled deterministic responses, every Chapter 5 case (ours, beyond "
+                          "the thesis)", list(CH5), "What the Chapters 2-4 simplification costs.")
+
+
+def ch5_orders_caption(wildcards):
+    return report_caption("chapter5", "First-order RIPM vs second-order RIPM2 vs HSM for the "
+                          "table cases (ours, beyond the thesis)", CH5_ORDER_CASES, _CH5_NOTE)
+
+
+def ch5_figure_caption(wildcards):
+    _, _, caption = CH5_FIGURES[wildcards.figure]
+    n = wildcards.figure[len("fig_"):].replace("_", ".")
+    return report_caption("chapter5", f"Fig {n}: {caption}", _ch5_figure_cases(wildcards.figure),
+                          _CH5_NOTE)
+
+
 # -- ERRATA ---------------------------------------------------------------------------------
 #: cases whose NetCDF files the ERRATA checks read: E vs I (same W(EI)), COV scaling, mean
 #: independent of COV, the dynamic part of the response
@@ -373,9 +405,10 @@ rule chapter5_table:
     input:
         ch5_table_inputs,
     output:
-        csv=f"{CH5_DIR}/tables/{{table}}.csv",
+        csv=in_report(f"{CH5_DIR}/tables/{{table}}.csv", "chapter5", "Tables"),
         md=f"{CH5_DIR}/tables/{{table}}.md",
     params:
+        caption=ch5_table_caption,
         spec=ch5_table_spec,
         vbi_version=VBI_VERSION,
     wildcard_constraints:
@@ -392,9 +425,11 @@ rule chapter5_fe_vs_decoupled:
     input:
         ch5_comparison_inputs,
     output:
-        csv=f"{CH5_DIR}/tables/fe_coupled_vs_analytic_decoupled.csv",
+        csv=in_report(f"{CH5_DIR}/tables/fe_coupled_vs_analytic_decoupled.csv", "chapter5",
+                      "Tables"),
         md=f"{CH5_DIR}/tables/fe_coupled_vs_analytic_decoupled.md",
     params:
+        caption=ch5_comparison_caption,
         spec=ch5_comparison_spec,
         vbi_version=VBI_VERSION,
     log:
@@ -408,9 +443,10 @@ rule chapter5_orders:
     input:
         ch5_orders_inputs,
     output:
-        csv=f"{CH5_DIR}/tables/ripm_first_vs_second_vs_hsm.csv",
+        csv=in_report(f"{CH5_DIR}/tables/ripm_first_vs_second_vs_hsm.csv", "chapter5", "Tables"),
         md=f"{CH5_DIR}/tables/ripm_first_vs_second_vs_hsm.md",
     params:
+        caption=ch5_orders_caption,
         spec=ch5_orders_spec,
         vbi_version=VBI_VERSION,
     log:
@@ -425,9 +461,10 @@ rule chapter5_figure:
     input:
         ch5_figure_inputs,
     output:
-        png=f"{CH5_DIR}/figures/{{figure}}.png",
+        png=in_report(f"{CH5_DIR}/figures/{{figure}}.png", "chapter5", "Figures"),
         pdf=f"{CH5_DIR}/figures/{{figure}}.pdf",
     params:
+        caption=ch5_figure_caption,
         spec=ch5_figure_spec,
         vbi_version=VBI_VERSION,
     wildcard_constraints:
@@ -447,8 +484,9 @@ rule chapter5_errata:
         results=[result("chapter5", c, m) for c in CH5_ERRATA_CASES
                  for m in ("deterministic", "ripm")],
     output:
-        f"{CH5_DIR}/ERRATA.md",
+        in_report(f"{CH5_DIR}/ERRATA.md", "chapter5", "Errata"),
     params:
+        caption=errata_caption("chapter5"),
         spec=ch5_errata_spec,
         vbi_version=VBI_VERSION,
     log:

@@ -116,16 +116,112 @@ for _chapter, _cases in CASES.items():
                 "../scripts/solve_case.py"
 
 
+# -- report ---------------------------------------------------------------------------------
+# `snakemake --report report.html` collects every figure (PNG), table (CSV) and ERRATA.md
+# marked with report() below, grouped by chapter. Each product's rule carries its caption as
+# the param `caption` (reStructuredText built here: the thesis figure/table it reproduces, what
+# it shows, and the parameters of every case it is built from); workflow/report/caption.rst
+# prints it. A caption is part of the params, so editing a case's label re-renders, never
+# recomputes, as for the products themselves.
+CAPTION = "../report/caption.rst"  # relative to workflow/rules/
+
+
+def in_report(path, chapter, subcategory):
+    """``path`` flagged for the report under "Chapter N" / ``subcategory``."""
+    return report(path, caption=CAPTION, category=chapter.replace("chapter", "Chapter "),
+                  subcategory=subcategory)
+
+
+def _rst_escape(text):
+    return re.sub(r"([\\*`|_])", r"\\\1", str(text))
+
+
+def _fmt(value):
+    if isinstance(value, float):
+        return f"{value:g}"
+    if isinstance(value, list):
+        return "[" + ", ".join(_fmt(v) for v in value) + "]"
+    return "none" if value is None else str(value)
+
+
+def _case_leaves(case):
+    """{section: {name: "value"}} of one case's parameters (label/thesis and empty sections
+    left out; a vehicle's model first)."""
+    out = {}
+    for key, value in case.items():
+        if key in DESCRIPTIVE_KEYS or value is None or value == {}:
+            continue
+        if not isinstance(value, dict):
+            out[key] = {"": _fmt(value)}
+            continue
+        leaves = {}
+        for k, v in sorted(value.items(), key=lambda kv: kv[0] != "model"):
+            leaves[k] = (" ".join(f"{a}={_fmt(b)}" for a, b in v.items())  # E: {cov: 0.05}
+                         if isinstance(v, dict) else _fmt(v))
+        out[key] = leaves
+    return out
+
+
+def _caption_lines(leaves, indent):
+    import textwrap
+
+    lines = []
+    for section, items in leaves.items():
+        text = ", ".join(f"{k}={v}" if k and "=" not in v else f"{k} {v}".strip()
+                         for k, v in items.items())
+        lines += textwrap.wrap(f"{section}: {text}", width=96, initial_indent=indent,
+                               subsequent_indent=indent + "    ", break_on_hyphens=False)
+    return lines
+
+
+def report_caption(chapter, title, case_ids, note=""):
+    """Caption of one product: ``title`` (names the thesis figure/table), ``note``, then the
+    case parameters (SI units; those shared by all cases once, then each case's own)."""
+    leaves = {c: _case_leaves(CASES[chapter][c]) for c in case_ids}
+    first = leaves[case_ids[0]]
+    shared = {sec: {k: v for k, v in items.items()
+                    if all(other.get(sec, {}).get(k, None) == v for other in leaves.values())}
+              for sec, items in first.items()} if len(case_ids) > 1 else {}
+    shared = {sec: items for sec, items in shared.items() if items}
+    lines = [f"**{_rst_escape(title)}**", ""]
+    if note:
+        lines += [_rst_escape(note), ""]
+    lines += [f"Parameters of the {len(case_ids)} case(s) it is built from (config "
+              f"chapters.{chapter}.cases, SI units), vbi {VBI_VERSION}, config sha256 of these "
+              f"sections {sections_sha256(chapter, case_ids)[:16]}:", "", "::", ""]
+    if shared:
+        lines += ["  common to all:"] + _caption_lines(shared, "    ")
+    for c in case_ids:
+        own = {sec: {k: v for k, v in items.items() if shared.get(sec, {}).get(k) != v}
+               for sec, items in leaves[c].items()}
+        lines.append(f"  {c}: {CASES[chapter][c].get('label', c)}")
+        lines += _caption_lines({sec: items for sec, items in own.items() if items}, "    ")
+    return "\n".join(lines) + "\n"
+
+
+def errata_caption(chapter):
+    n = chapter[len("chapter"):]
+    return (f"**Chapter {n} errata**\n\nEach disagreement between our results and the "
+            f"thesis's Chapter {n} tables and figures, why it arises, with our numbers "
+            "(the README's Errata section summarises them).\n")
+
+
 # -- stale outputs -------------------------------------------------------------------------
 # Snakemake trusts any existing output file. A NetCDF result that is unreadable (e.g. a disk
 # filled up mid-write by another tool), lacks vbi's provenance, or was written by another vbi
 # version must not be reused: before planning, such a file is moved aside to <file>.stale
-# (kept for inspection, never deleted) so that the job that makes it runs again.
+# (kept for inspection, never deleted) so that the job that makes it runs again. Temporary
+# files of writers that were killed outright (every vbi output is written under a temporary
+# name, then renamed) are deleted; those of writers still running are left alone.
 def _quarantine_stale_results(root="results"):
     from pathlib import Path
 
+    from vbi._atomic import remove_orphans
     from vbi.io import stale_reason
 
+    if Path(root).is_dir():
+        for path in remove_orphans(root):
+            print(f"vbi: removed {path}, left by an interrupted writer", file=sys.stderr)
     for path in sorted(Path(root).glob("*/*/*.nc")):
         reason = stale_reason(path)
         if reason is not None:

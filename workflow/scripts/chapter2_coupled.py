@@ -11,11 +11,10 @@ Outside Snakemake::
     python workflow/scripts/chapter2_coupled.py SPEC.json OUT.csv OUT.md NC...
 """
 
-import sys
 from pathlib import Path
 
 import numpy as np
-from wfutil import load_results, run_logged, setup_logging
+from wfutil import load_results, table_script_entry
 
 from vbi.report import atomic_write_text, markdown_table, pct_diff, write_csv
 
@@ -93,26 +92,4 @@ def make_comparison(spec, input_paths, csv_path, md_path, vbi_version) -> None:
     atomic_write_text(md_path, render_markdown(spec, rows))
 
 
-def _snakemake_main(smk) -> None:
-    import json
-
-    logger = setup_logging(smk.log[0] if smk.log else None, "chapter2_coupled")
-    logger.info("spec: %s", json.dumps(dict(smk.params.spec), sort_keys=True))
-    run_logged(logger, make_comparison, dict(smk.params.spec), list(smk.input),
-               smk.output.csv, smk.output.md, smk.params.vbi_version)
-
-
-def _cli(argv) -> None:
-    import json
-
-    import vbi
-
-    spec_file, csv_path, md_path, *paths = argv
-    make_comparison(json.loads(Path(spec_file).read_text()), paths, csv_path, md_path,
-                    vbi.__version__)
-
-
-if "snakemake" in globals():
-    _snakemake_main(snakemake)  # noqa: F821
-elif __name__ == "__main__":
-    _cli(sys.argv[1:])
+table_script_entry(globals(), make_comparison, "chapter2_coupled")

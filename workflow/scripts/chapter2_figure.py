@@ -10,11 +10,10 @@ Outside Snakemake (debugging; SPEC.json holds what the rule passes as ``params.s
     python workflow/scripts/chapter2_figure.py SPEC.json out.png out.pdf NC...
 """
 
-import sys
 from pathlib import Path
 
 import numpy as np
-from wfutil import load_results, run_logged, setup_logging
+from wfutil import figure_script_entry, load_results
 
 from vbi.plotting import MM, STYLE, new_figure, plot_method_lines, save_figure
 
@@ -200,25 +199,4 @@ def make_figure(spec: dict, input_paths, png, pdf) -> None:
     save_figure(fig, png, pdf, title=spec["title"])
 
 
-def _snakemake_main(smk) -> None:
-    import json
-
-    logger = setup_logging(smk.log[0] if smk.log else None, "chapter2_figure")
-    logger.info("spec: %s", json.dumps(dict(smk.params.spec), sort_keys=True))
-    run_logged(logger, make_figure, dict(smk.params.spec), list(smk.input), smk.output.png,
-               smk.output.pdf)
-    logger.info("wrote %s, %s", smk.output.png, smk.output.pdf)
-
-
-def _cli(argv) -> None:
-    """``chapter2_figure.py SPEC.json OUT.png OUT.pdf NC...`` (SPEC as the rule's params.spec)."""
-    import json
-
-    spec_file, png, pdf, *paths = argv
-    make_figure(json.loads(Path(spec_file).read_text()), paths, png, pdf)
-
-
-if "snakemake" in globals():
-    _snakemake_main(snakemake)  # noqa: F821
-elif __name__ == "__main__":
-    _cli(sys.argv[1:])
+figure_script_entry(globals(), make_figure, "chapter2_figure")

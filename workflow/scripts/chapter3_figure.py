@@ -1,5 +1,4 @@
-"""Draw Chapter 3 figures from the cases' NetCDF files (rules ``chapter3_figure``, one
-figure, and ``chapter3_convergence``, Figs 3.6-3.12 in one job).
+"""Draw one Chapter 3 figure from its cases' NetCDF files (rule ``chapter3_figure``).
 
 ``params.spec``: ``{name, kind, title, cases: {id: {label, contact, param, icr, group}},
 thesis_midpoint}``; ``kind`` is one of
@@ -22,11 +21,9 @@ Outside Snakemake (SPEC.json holds what the rule passes as ``params.spec``)::
     python workflow/scripts/chapter3_figure.py SPEC.json out.png out.pdf NC...
 """
 
-import sys
-from pathlib import Path
 
 import numpy as np
-from wfutil import load_results, run_logged, setup_logging
+from wfutil import figure_script_entry, load_results
 
 from vbi.plotting import MM, new_figure, save_figure
 from vbi.report import thesis_bounds
@@ -263,40 +260,10 @@ DRAW = {
 }
 
 
-def make_figure(spec: dict, input_paths, png, pdf, results=None) -> None:
-    results = load_results(input_paths) if results is None else results
-    fig = DRAW[spec["kind"]](spec, results)
+def make_figure(spec: dict, input_paths, png, pdf) -> None:
+    fig = DRAW[spec["kind"]](spec, load_results(input_paths))
     fig.suptitle(spec["title"], fontsize=9)
     save_figure(fig, png, pdf, title=spec["title"])
 
 
-def _snakemake_main(smk) -> None:
-    import json
-
-    logger = setup_logging(smk.log[0] if smk.log else None, "chapter3_figure")
-    if hasattr(smk.params, "specs"):  # rule chapter3_convergence: several figures, one job
-        specs = {k: dict(v) for k, v in smk.params.specs.items()}
-        logger.info("specs: %s", json.dumps(specs, sort_keys=True))
-        results = run_logged(logger, load_results, list(smk.input))
-        for name, spec in specs.items():
-            run_logged(logger, make_figure, spec, [], smk.output[f"{name}_png"],
-                       smk.output[f"{name}_pdf"], results)
-            logger.info("wrote %s", name)
-        return
-    logger.info("spec: %s", json.dumps(dict(smk.params.spec), sort_keys=True))
-    run_logged(logger, make_figure, dict(smk.params.spec), list(smk.input), smk.output.png,
-               smk.output.pdf)
-    logger.info("wrote %s, %s", smk.output.png, smk.output.pdf)
-
-
-def _cli(argv) -> None:
-    import json
-
-    spec_file, png, pdf, *paths = argv
-    make_figure(json.loads(Path(spec_file).read_text()), paths, png, pdf)
-
-
-if "snakemake" in globals():
-    _snakemake_main(snakemake)  # noqa: F821
-elif __name__ == "__main__":
-    _cli(sys.argv[1:])
+figure_script_entry(globals(), make_figure, "chapter3_figure")

@@ -1,5 +1,5 @@
 """One of Tables 3.3-3.10: interval bounds of the midspan deflection, ours vs the thesis
-(rule ``chapter3_tables``, which writes all eight in one job).
+(rule ``chapter3_table``, one job per table).
 
 The thesis does not state the time of its values; every table shows both evaluation rules of
 ``chapter3_solve.py``: (a) the peak of the nominal response, (b) the first time the nominal
@@ -19,11 +19,9 @@ Outside Snakemake::
 """
 
 import math
-import sys
-from pathlib import Path
 
 import numpy as np
-from wfutil import load_results, run_logged, setup_logging
+from wfutil import load_results, table_script_entry
 
 from vbi.report import (
     atomic_write_text,
@@ -197,45 +195,11 @@ def render_markdown(spec: dict, rows: list[dict]) -> str:
     return "\n".join(out)
 
 
-def make_table(spec, results, csv_path, md_path, vbi_version) -> None:
-    """Write one table; ``results`` as :func:`wfutil.load_results` returns it."""
-    rows = build_rows(spec, results, vbi_version)
+def make_table(spec, input_paths, csv_path, md_path, vbi_version) -> None:
+    """Write one table from the NetCDF files of its cases."""
+    rows = build_rows(spec, load_results(input_paths), vbi_version)
     write_csv(csv_path, COLUMNS, rows)
     atomic_write_text(md_path, render_markdown(spec, rows))
 
 
-def make_tables(specs: dict, input_paths, outputs: dict, vbi_version, logger=None) -> None:
-    """Every table of ``specs`` ({name: spec}); ``outputs[f"{name}_csv"]`` / ``_md`` paths."""
-    results = load_results(input_paths)
-    for name, spec in specs.items():
-        make_table(spec, results, outputs[f"{name}_csv"], outputs[f"{name}_md"], vbi_version)
-        if logger:
-            logger.info("wrote %s", name)
-
-
-def _snakemake_main(smk) -> None:
-    import json
-
-    logger = setup_logging(smk.log[0] if smk.log else None, "chapter3_table")
-    specs = {k: dict(v) for k, v in smk.params.specs.items()}
-    logger.info("specs: %s", json.dumps(specs, sort_keys=True))
-    outputs = {k: smk.output[k] for k in smk.output.keys()}
-    run_logged(logger, make_tables, specs, list(smk.input), outputs, smk.params.vbi_version,
-               logger)
-
-
-def _cli(argv) -> None:
-    """``chapter3_table.py SPEC.json OUT.csv OUT.md NC...`` (SPEC: one table's spec)."""
-    import json
-
-    import vbi
-
-    spec_file, csv_path, md_path, *paths = argv
-    make_table(json.loads(Path(spec_file).read_text()), load_results(paths), csv_path, md_path,
-               vbi.__version__)
-
-
-if "snakemake" in globals():
-    _snakemake_main(snakemake)  # noqa: F821
-elif __name__ == "__main__":
-    _cli(sys.argv[1:])
+table_script_entry(globals(), make_table, "chapter3_table")

@@ -64,14 +64,31 @@ def workflow_case(case: dict) -> dict:
             if k not in ("label", "thesis")}
 
 
+def figure_script_entry(namespace, make_figure, name) -> None:
+    """Entry point shared by the figure scripts, whose ``make_figure(spec, input_paths, png,
+    pdf)`` all take the same arguments: under Snakemake (the ``snakemake`` object in the
+    script's globals) or from the command line (``script.py SPEC.json OUT.png OUT.pdf
+    INPUT...``, SPEC as the rule's ``params.spec``, for debugging)."""
+    import json
+
+    smk = namespace.get("snakemake")
+    if smk is not None:
+        logger = setup_logging(smk.log[0] if smk.log else None, name)
+        logger.info("spec: %s", json.dumps(dict(smk.params.spec), sort_keys=True))
+        run_logged(logger, make_figure, dict(smk.params.spec), list(smk.input),
+                   smk.output.png, smk.output.pdf)
+        logger.info("wrote %s, %s", smk.output.png, smk.output.pdf)
+    elif namespace.get("__name__") == "__main__":
+        spec_file, png, pdf, *paths = sys.argv[1:]
+        make_figure(json.loads(Path(spec_file).read_text()), paths, png, pdf)
+
+
 def table_script_entry(namespace, make_table, name) -> None:
     """Entry point shared by the table scripts, whose ``make_table(spec, input_paths,
     csv_path, md_path, vbi_version)`` all take the same arguments: under Snakemake (the
     ``snakemake`` object in the script's globals) or from the command line
     (``script.py SPEC.json OUT.csv OUT.md INPUT...`` for debugging)."""
     import json
-    import sys
-    from pathlib import Path
 
     smk = namespace.get("snakemake")
     if smk is not None:
