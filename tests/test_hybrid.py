@@ -124,3 +124,29 @@ def test_superposed_perturbation_terms_equal_generic_derivatives(half_car_case):
     ref = (m.response()[0], J[:3], J[3:], H[:3, 3:])
     for a, b in zip(fast, ref, strict=True):
         assert_allclose(a, b, rtol=1e-6, atol=1e-7 * np.abs(b).max())
+
+
+def test_second_order_ripm2_sharpens_the_mean_bounds(half_car_case):
+    """COV 0.1 of E alone, ICR 0.1 of m_v: the second-order inner mean (method ``ripm2``)
+    carries the sigma^2 W''/2 shift that first order (``rimm_opt``, same vertex extremes)
+    misses, so it is several times closer to the HSM's mean bounds (measured: 4x; the rest is
+    the O(COV^4) truncation, which grows 4x from COV 0.1 to 0.15 while the first-order error
+    grows 2.3x). The HSM's standard error is far below the first-order error here."""
+    from vbi.config import validate_case
+    from vbi.methods import run_method
+
+    case = validate_case(dict(half_car_case, vehicle=dict(half_car_case["vehicle"],
+                                                          contact="single_point"),
+                              speed=5.0, dt=0.05, random={"E": {"cov": 0.1}},
+                              interval={"m_v": {"icr": 0.1}},
+                              samples={"hsm_outer": 2, "hsm_inner": 40_000}))
+    first, second = run_method(case, "rimm_opt"), run_method(case, "ripm2")
+    h = run_method(case, "hsm")
+    assert second.attrs["method"] == "ripm2" and second.attrs["perturbation_order"] == 2
+    on = np.abs(h["mean_upper"].values) > 0.5 * np.abs(h["mean_upper"].values).max()
+    se = h["std_upper"].values[on] / np.sqrt(40_000)
+    for bound in ("mean_lower", "mean_upper"):
+        err1 = np.abs(first[bound].values - h[bound].values)[on]
+        err2 = np.abs(second[bound].values - h[bound].values)[on]
+        assert np.median(err1) > 8 * np.median(se), "the shift must exceed the MC error"
+        assert np.median(err2) < 0.35 * np.median(err1), (np.median(err2), np.median(err1))

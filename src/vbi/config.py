@@ -67,7 +67,7 @@ A_SUM_TOL = 1e-9  # (the message below says "1e-9")
 
 RANDOM_METHODS = ("mcsm", "rvfmm", "rvfmm2")
 INTERVAL_METHODS = ("iam", "vertex", "lhnpso", "mcsm_interval")
-HYBRID_METHODS = ("rimm", "ripm", "hsm", "rimm_opt")
+HYBRID_METHODS = ("rimm", "ripm", "hsm", "rimm_opt", "ripm2")
 METHODS = ("deterministic",) + RANDOM_METHODS + INTERVAL_METHODS + HYBRID_METHODS
 
 _SCHEMA_FILE = "data/config.schema.yaml"

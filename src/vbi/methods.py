@@ -16,9 +16,8 @@ from vbi.model import build_model
 from vbi.uq import hybrid, interval, mcsm, rvfmm
 
 METHODS = ("deterministic", "mcsm", "rvfmm", "rvfmm2", "iam", "vertex", "lhnpso",
-           "mcsm_interval", "rimm", "ripm", "hsm", "rimm_opt")
-IMPLEMENTED = ("deterministic", "mcsm", "rvfmm", "rvfmm2", "iam", "vertex", "lhnpso",
-               "mcsm_interval", "rimm", "ripm", "hsm", "rimm_opt")
+           "mcsm_interval", "rimm", "ripm", "hsm", "rimm_opt", "ripm2")
+IMPLEMENTED = METHODS
 
 
 def random_std(case: Mapping, model) -> dict[str, float]:
@@ -69,7 +68,7 @@ def run_method(case: Mapping, method: str, *, case_id: str = "case", progress: b
             raise ValueError(f"interval: method {method!r} needs at least one interval parameter")
         attrs["interval"] = ", ".join(f"{k}:icr={case['interval'][k]['icr']}" for k in dy)
         data, coords, t_interval = _interval_method(case, model, method, dy, seed, attrs)
-    elif method in ("rimm", "ripm", "hsm", "rimm_opt"):
+    elif method in ("rimm", "ripm", "hsm", "rimm_opt", "ripm2"):
         sig = random_std(case, model)
         dy = interval_halfwidths(case, model)
         if not sig or not dy:
@@ -80,9 +79,13 @@ def run_method(case: Mapping, method: str, *, case_id: str = "case", progress: b
         if method in ("rimm", "ripm"):  # same formulas; RIPM is their name on the FE model
             r = hybrid.rimm(model, sig, dy)
             attrs["variance_bounds"] = "exact extremes of the first-order variance over the box"
-        elif method == "rimm_opt":
-            r = hybrid.optimised_bounds(model, sig, dy, optimiser="vertex")
-            attrs["optimiser"] = "vertex enumeration of first-order inner moments"
+        elif method in ("rimm_opt", "ripm2"):  # ripm2: second order in the random parameters
+            order = 2 if method == "ripm2" else 1
+            r = hybrid.optimised_bounds(model, sig, dy, optimiser="vertex", order=order)
+            attrs["optimiser"] = (f"vertex enumeration of {('first', 'second')[order - 1]}"
+                                  "-order inner moments")
+            if order == 2:
+                attrs["perturbation_order"] = 2
             attrs["monotone_fraction"] = float(np.mean(r.info["monotone_edges"]))
         else:
             no, ni = _samples(case, "hsm_outer", 10_000), _samples(case, "hsm_inner", 10_000)

@@ -50,8 +50,8 @@ def ch5_tasks(case_id):
     tasks = [[m, "method", m] for m in methods if m != "hsm"]
     if "deterministic" not in methods:
         tasks.append(["deterministic", "method", "deterministic"])
-    if "ripm" in methods:
-        tasks.append(["ripm2", "ripm2", "ripm2"])
+    if "ripm" in methods and "ripm2" not in methods:
+        tasks.append(["ripm2", "method", "ripm2"])
     tasks += [[name, "analytic", solver] for name, (_, solver) in CH5_REFERENCES.items()]
     return tasks
 

@@ -5,14 +5,14 @@ the second-order RIPM2, and the deterministic response of an analytic-beam copy 
 
 * ``kind = "method"``: :func:`vbi.methods.run_method` (``what`` the method, e.g. ``ripm``: the
   first-order random-interval perturbation method of Eq 5.48 on the coupled FE model);
-* ``kind = "ripm2"``: our second-order extension, the extremes over the ``2^m`` interval
-  vertices of the *second-order* perturbation mean and std of the random parameters
-  (:func:`vbi.uq.hybrid.optimised_bounds` with ``optimiser='vertex', order=2``): at each
-  vertex ``mu = W + 1/2 sum_i sigma_i^2 d2W/dx_i^2`` and
-  ``sigma^2 = sum_i sigma_i^2 (dW/dx_i)^2 + 1/2 sum_ij sigma_i^2 sigma_j^2 (d2W/dx_i dx_j)^2``
-  (exact second-order DDM of the Newmark recursion). It differs from RIPM in two ways: the
-  interval variables enter exactly (vertices, not the linearised mixed terms of Eq 5.48) and
-  the random ones to second order. Written with the same variables as ``ripm``;
+  the latter includes ``ripm2``, added for every case that lists ``ripm``: our second-order
+  extension (:func:`vbi.uq.hybrid.optimised_bounds` with ``optimiser='vertex', order=2``),
+  the extremes over the ``2^m`` interval vertices of the *second-order* perturbation mean and
+  std of the random parameters: at each vertex ``mu = W + 1/2 sum_i sigma_i^2 d2W/dx_i^2``
+  and ``sigma^2 = sum_i sigma_i^2 (dW/dx_i)^2 + 1/2 sum_ij sigma_i^2 sigma_j^2
+  (d2W/dx_i dx_j)^2`` (exact second-order DDM of the Newmark recursion). It differs from RIPM
+  in two ways: the interval variables enter exactly (vertices, not the linearised mixed terms
+  of Eq 5.48) and the random ones to second order;
 * ``kind = "analytic"``: the case with the analytic (sine-mode) beam instead of the FE beam
   (``n_elements`` and ``damping`` removed, same modes, contact and time grid) solved with
   ``what`` = ``decoupled`` (the Chapters 2-4 moving-load model) or ``coupled``.
@@ -38,34 +38,6 @@ def analytic_copy(case: dict) -> dict:
     return out
 
 
-def ripm2(case: dict, case_id: str):
-    """Second-order RIPM (module docstring) as a Dataset with the variables of ``ripm``."""
-    import numpy as np
-
-    from vbi.io import make_dataset
-    from vbi.methods import interval_halfwidths, random_std
-    from vbi.model import build_model
-    from vbi.uq.hybrid import optimised_bounds
-
-    t0 = time.perf_counter()
-    model = build_model(case)
-    sig = random_std(case, model)
-    dy = interval_halfwidths(case, model)
-    r = optimised_bounds(model, sig, dy, optimiser="vertex", order=2)
-    attrs = {"solver": model.solver, "n_modes": model.beam.n_modes, "dt": model.dt,
-             "speed": model.speed, "x": model.x,
-             "random": ", ".join(f"{k}:cov={case['random'][k]['cov']}" for k in sig),
-             "interval": ", ".join(f"{k}:icr={case['interval'][k]['icr']}" for k in dy),
-             "optimiser": "vertex enumeration of second-order inner moments",
-             "perturbation_order": 2,
-             "monotone_fraction": float(np.mean(r.info["monotone_edges"])),
-             "wall_time_s": time.perf_counter() - t0}
-    data = {"mean_lower": r.mean_lower, "mean_upper": r.mean_upper,
-            "std_lower": r.std_lower, "std_upper": r.std_upper}
-    return make_dataset(model.time, data, method="ripm2", case=case_id, case_config=case,
-                        seed=int(case.get("seed", 0)), extra_attrs=attrs)
-
-
 def solve(case: dict, case_id: str, tasks, outputs: dict, logger) -> None:
     """Run every task and write its Dataset to ``outputs[name]`` (atomic writes)."""
     from vbi.io import write_dataset
@@ -75,8 +47,6 @@ def solve(case: dict, case_id: str, tasks, outputs: dict, logger) -> None:
         t0 = time.perf_counter()
         if kind == "method":
             ds = run_method(case, what, case_id=case_id)
-        elif kind == "ripm2":
-            ds = ripm2(case, case_id)
         elif kind == "analytic":
             ds = run_method(analytic_copy(case), "deterministic", case_id=case_id, solver=what)
             ds.attrs["beam"] = "analytic (sine modes); the case's n_elements removed"
@@ -107,8 +77,8 @@ def _cli(argv) -> None:
 
     case = next(c for ch, cid, c in iter_cases(load_config(a.config))
                 if ch == "chapter5" and cid == a.case_id)
-    tasks = [[m, "method", m] for m in case["methods"] if m != "hsm"] + [
-        ["ripm2", "ripm2", "ripm2"], ["deterministic_decoupled", "analytic", "decoupled"],
+    tasks = [[m, "method", m] for m in case["methods"] if m not in ("hsm", "ripm2")] + [
+        ["ripm2", "method", "ripm2"], ["deterministic_decoupled", "analytic", "decoupled"],
         ["deterministic_analytic_coupled", "analytic", "coupled"]]
     outputs = {name: a.outdir / f"{name}.nc" for name, _, _ in tasks}
     solve(case, a.case_id, tasks, outputs, setup_logging(None, "chapter5_solve"))

@@ -156,7 +156,7 @@ $defs:
         default: [deterministic]
         items:
           enum: [deterministic, mcsm, rvfmm, rvfmm2, iam, vertex, lhnpso, mcsm_interval,
-                 rimm, ripm, hsm, rimm_opt]
+                 rimm, ripm, hsm, rimm_opt, ripm2]
       samples:
         type: object
         additionalProperties: false
