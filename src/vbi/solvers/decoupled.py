@@ -129,17 +129,17 @@ def unit_load_responses(beam: ModalBeam, L, E, I, rho, zeta, offsets, v: float, 
     Om = jj * np.pi * v / L[:, None]  # (nb, nm)
     wd = w * np.sqrt(1.0 - zeta[:, None] ** 2)
     zw = zeta[:, None] * w
-    Dn = (w**2 - Om**2) ** 2 + (2.0 * zw * Om) ** 2
-    A = F * (w**2 - Om**2) / Dn
-    B = -2.0 * zw * Om * F / Dn
-    C1 = -B
-    C2 = (zw * C1 - A * Om) / wd
     T = L / v  # time on the span, (nb,)
     Te = T[:, None]
     undamped = not cplx and not np.any(zeta)
     if undamped:  # resonance-safe form (D = 0 when Om = w, and cancellation near it)
         q_e, qd_e = _undamped_on_span(F, w, Om, Te)
-    else:  # exit state (real form, valid for complex-step input)
+    else:  # particular-solution coefficients and exit state (real form, complex-step safe)
+        Dn = (w**2 - Om**2) ** 2 + (2.0 * zw * Om) ** 2
+        A = F * (w**2 - Om**2) / Dn
+        B = -2.0 * zw * Om * F / Dn
+        C1 = -B
+        C2 = (zw * C1 - A * Om) / wd
         e, c, sn = np.exp(-zw * Te), np.cos(wd * Te), np.sin(wd * Te)
         q_e = A * np.sin(Om * Te) + B * np.cos(Om * Te) + e * (C1 * c + C2 * sn)
         qd_e = (A * Om * np.cos(Om * Te) - B * Om * np.sin(Om * Te)
