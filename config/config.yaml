@@ -1616,7 +1616,7 @@ chapters:
       # is Table 4.2's single-point result); the *_axles twins of the table cases are the
       # real two-axle coupled model, shown beside it in every table.
       # Methods: deterministic, ripm (first order, Eq 5.48), hsm; every ripm case also
-      # gets ripm2.nc (second order, vertex extremes: ours, not a config method name).
+      # gets ripm2.nc (second order, vertex extremes: ours; also a method name of its own).
       # HSM sizes (measured here: ~1.15 ms per single-point and ~4.2 ms per two-axle
       # coupled FE run, batch 1000, one core): table cases 24 outer (8 vertices + 16
       # interior) x 2000 inner; figure-only cases 16 x 500; two-axle twins 8 (the

@@ -245,3 +245,26 @@ def test_quick_chapter5_has_the_default_cases():
     assert set(default["chapters"]["chapter5"]["cases"]) == set(_cases())
     for c in _cases().values():
         assert c["solver"] == "coupled" and c["bridge"]["n_elements"] >= 1
+
+
+def test_thesis_size_hsm_overlay_changes_only_the_table_cases_samples():
+    """config/chapter5_thesis_hsm.yaml, merged onto config/config.yaml as Snakemake merges
+    --configfile files, is a valid config whose only change is the eight table cases' HSM
+    sizes (208 x 2000, the thesis's scale)."""
+    from snakemake.common.configfile import load_configfile
+    from snakemake.utils import update_config
+
+    from vbi.config import validate_config
+
+    main = load_configfile(REPO / "config" / "config.yaml")
+    merged = load_configfile(REPO / "config" / "config.yaml")
+    update_config(merged, load_configfile(REPO / "config" / "chapter5_thesis_hsm.yaml"))
+    validate_config(merged)
+    before, after = main["chapters"]["chapter5"]["cases"], merged["chapters"]["chapter5"]["cases"]
+    changed = {c for c in before if before[c] != after[c]}
+    assert changed == {f"table5_{n}" for n in range(3, 11)}
+    for c in changed:
+        assert after[c]["samples"] == {"hsm_outer": 208, "hsm_inner": 2000}
+        assert {k: v for k, v in after[c].items() if k != "samples"} == {
+            k: v for k, v in before[c].items() if k != "samples"}
+    assert merged["chapters"]["chapter5"]["shards"] == main["chapters"]["chapter5"]["shards"]
