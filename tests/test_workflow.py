@@ -4,12 +4,19 @@ The end-to-end tests read the one ``snakemake -j2 all`` run of conftest.py's ``q
 every run happens in a temporary directory (tests/wfhelpers.py), never in the repository.
 """
 
-import csv
 
 import numpy as np
 import pytest
-import xarray as xr
-from wfhelpers import QUICK, REPO, planned_jobs, snakemake, write_config
+from wfhelpers import (
+    QUICK,
+    REPO,
+    check_dataset,
+    check_figure,
+    planned_jobs,
+    read_rows,
+    snakemake,
+    write_config,
+)
 
 CH2 = "results/chapter2"
 
@@ -30,53 +37,32 @@ COMPARISON_COLUMNS = {"case", "decoupled_max_m", "decoupled_t_max_s", "coupled_m
                       "coupled_t_max_s", "max_rel_diff_pct"}
 
 
-@pytest.fixture(scope="module")
-def quick_run(quick_all):
-    """The ``all`` run on the quick config (conftest.py), shared by the tests below."""
-    return quick_all
-
-
 @pytest.mark.slow
-def test_chapter2_end_to_end(quick_run):
-    work, cfg = quick_run
+def test_chapter2_end_to_end(quick_all):
+    work, cfg = quick_all
     cases = cfg["chapters"]["chapter2"]["cases"]
     for case_id, case in cases.items():
         names = list(case["methods"]) + ["deterministic_coupled"]
         for name in names:
-            path = work / CH2 / case_id / f"{name}.nc"
-            assert path.is_file(), path
-            with xr.open_dataset(path, engine="netcdf4") as ds:
-                assert VARIABLES[name] <= set(ds.data_vars), (path, list(ds.data_vars))
-                assert ds["time"].attrs["units"] == "s"
-                for v in ds.data_vars.values():
-                    assert v.attrs.get("units") and v.attrs.get("long_name"), (path, v.name)
-                    assert np.all(np.isfinite(v.values)), (path, v.name)
-                for v in VARIABLES[name] - {"contact_force"}:
-                    assert ds[v].attrs["units"] == "m", (path, v)
-                if "contact_force" in ds:
-                    assert ds["contact_force"].attrs["units"] == "N"
-                for a in ("vbi_version", "method", "case", "config_sha256", "seed",
-                          "Conventions", "wall_time_s"):
-                    assert a in ds.attrs, (path, a)
-                assert ds.attrs["case"] == case_id
-                if name == "mcsm":
-                    assert int(ds.attrs["samples_mc"]) == case["samples"]["mc"]
-                    assert float(ds["std"].max()) > 0
+            ds = check_dataset(work / CH2 / case_id / f"{name}.nc", VARIABLES[name], case_id)
+            for v in VARIABLES[name] - {"contact_force"}:
+                assert ds[v].attrs["units"] == "m", (case_id, name, v)
+            if "contact_force" in ds:
+                assert ds["contact_force"].attrs["units"] == "N"
+            if name == "mcsm":
+                assert int(ds.attrs["samples_mc"]) == case["samples"]["mc"]
+                assert float(ds["std"].max()) > 0
     for fig in FIGURES:
-        png = work / CH2 / "figures" / f"{fig}.png"
-        pdf = work / CH2 / "figures" / f"{fig}.pdf"
-        assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and png.stat().st_size > 10_000
-        assert pdf.read_bytes()[:5] == b"%PDF-"
-        assert b"CreationDate" not in pdf.read_bytes()
+        check_figure(work / CH2 / "figures" / f"{fig}.png", work / CH2 / "figures" / f"{fig}.pdf")
     for table in TABLES:
-        rows = list(csv.DictReader(open(work / CH2 / "tables" / f"{table}.csv")))
+        rows = read_rows(work / CH2 / "tables" / f"{table}.csv")
         assert TABLE_COLUMNS <= set(rows[0]), table
         assert [r["quantity"] for r in rows] == ["std"] * 4 + ["wall_time"]
         assert [float(r["time_s"]) for r in rows[:4]] == [1.6, 2.8, 3.6, 4.4]
         assert all(float(r["thesis_rvfmm"]) > 0 and float(r["rvfmm"]) > 0 for r in rows[:4])
         md = (work / CH2 / "tables" / f"{table}.md").read_text()
         assert "| RVFMM (thesis)" in md and rows[0]["config_sha256"] in md
-    rows = list(csv.DictReader(open(work / CH2 / "tables" / "coupled_vs_decoupled.csv")))
+    rows = read_rows(work / CH2 / "tables" / "coupled_vs_decoupled.csv")
     assert COMPARISON_COLUMNS <= set(rows[0])
     assert {r["case"] for r in rows} == set(cases)
     assert (work / CH2 / "ERRATA.md").read_text().startswith("# Chapter 2")
@@ -84,12 +70,12 @@ def test_chapter2_end_to_end(quick_run):
 
 
 @pytest.mark.slow
-def test_chapter2_tables_pick_the_right_cases(quick_run):
+def test_chapter2_tables_pick_the_right_cases(quick_all):
     """First-order std is linear in the mass and in the COV: the tables must show it."""
-    work, _ = quick_run
+    work, _ = quick_all
 
     def rvfmm(table):
-        rows = csv.DictReader(open(work / CH2 / "tables" / f"{table}.csv"))
+        rows = read_rows(work / CH2 / "tables" / f"{table}.csv")
         return np.array([float(r["rvfmm"]) for r in rows if r["quantity"] == "std"])
 
     # W = (m_s + m_u) g U(t): std(m_s) / std(m_u) = m_s / m_u = 1600 / 160
@@ -99,8 +85,8 @@ def test_chapter2_tables_pick_the_right_cases(quick_run):
 
 
 @pytest.mark.slow
-def test_chapter2_caching(quick_run, tmp_path):
-    work, _ = quick_run
+def test_chapter2_caching(quick_all, tmp_path):
+    work, _ = quick_all
     r = snakemake(work, "-n", "chapter2")
     assert r.returncode == 0, r.stderr[-2000:]
     assert "Nothing to be done" in r.stdout + r.stderr, planned_jobs(r.stdout + r.stderr)
@@ -133,8 +119,8 @@ def test_chapter2_caching(quick_run, tmp_path):
 
 
 @pytest.mark.slow
-def test_figures_are_byte_stable(quick_run):
-    work, _ = quick_run
+def test_figures_are_byte_stable(quick_all):
+    work, _ = quick_all
     png = work / CH2 / "figures" / "fig_2_3.png"
     pdf = work / CH2 / "figures" / "fig_2_3.pdf"
     before = png.read_bytes(), pdf.read_bytes()
@@ -201,7 +187,7 @@ def test_configs_are_valid():
 
 
 @pytest.mark.slow
-def test_corrupt_or_other_version_outputs_are_rebuilt(quick_run, tmp_path):
+def test_corrupt_or_other_version_outputs_are_rebuilt(quick_all, tmp_path):
     """A truncated NetCDF and one written by another vbi version are detected before
     planning, moved aside to *.stale and rebuilt; nothing else reruns."""
     import shutil
@@ -209,7 +195,7 @@ def test_corrupt_or_other_version_outputs_are_rebuilt(quick_run, tmp_path):
     import netCDF4
 
     work = tmp_path / "copy"
-    shutil.copytree(quick_run[0], work, symlinks=True)
+    shutil.copytree(quick_all[0], work, symlinks=True)
     bad = work / CH2 / "table2_7" / "rvfmm.nc"
     bad.write_bytes(bad.read_bytes()[:200])  # truncated
     old = work / CH2 / "fig2_10" / "deterministic.nc"

@@ -5,7 +5,6 @@ the HTML report, the caching contract across chapters, and interrupted runs that
 temporary directory (tests/wfhelpers.py), never in the repository.
 """
 
-import csv
 import os
 import re
 import signal
@@ -16,7 +15,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 import yaml
-from wfhelpers import QUICK, planned_jobs, snakemake, snakemake_command, write_config
+from wfhelpers import QUICK, planned_jobs, read_rows, snakemake, snakemake_command, write_config
 
 CHAPTERS = ("chapter2", "chapter3", "chapter4", "chapter5")
 
@@ -104,7 +103,7 @@ def _solver_pids(group: int, script: str) -> list[int]:
 
 
 def _mcsm_table(work: Path) -> list[float]:
-    rows = csv.DictReader(open(work / "results/chapter2/tables/table_2_10.csv"))
+    rows = read_rows(work / "results/chapter2/tables/table_2_10.csv")
     return [float(r["mcsm"]) for r in rows if r["quantity"] == "std"]
 
 

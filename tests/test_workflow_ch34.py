@@ -6,12 +6,19 @@ every run happens in a temporary directory (tests/wfhelpers.py), never in the re
 """
 
 import copy
-import csv
 
 import numpy as np
 import pytest
 import xarray as xr
-from wfhelpers import REPO, planned_jobs, snakemake, write_config
+from wfhelpers import (
+    REPO,
+    check_dataset,
+    check_figure,
+    planned_jobs,
+    read_rows,
+    snakemake,
+    write_config,
+)
 
 CH3 = "results/chapter3"
 CH4 = "results/chapter4"
@@ -37,51 +44,20 @@ CH4_COLUMNS = {"quantity", "time_s", "bound", "rimm", "hsm", "rimm_vs_hsm_pct", 
                "axles_hsm", "vbi_version", "config_sha256"}
 
 
-def _rows(path):
-    with open(path, newline="", encoding="utf-8") as fh:
-        return list(csv.DictReader(fh))
-
-
-def _check_dataset(path, name, case_id):
-    assert path.is_file(), path
-    with xr.open_dataset(path, engine="netcdf4") as ds:
-        assert VARIABLES[name] <= set(ds.data_vars), (path, list(ds.data_vars))
-        assert ds["time"].attrs["units"] == "s"
-        for v in ds.data_vars.values():
-            assert v.attrs.get("units") and v.attrs.get("long_name"), (path, v.name)
-            assert np.all(np.isfinite(v.values)), (path, v.name)
-        for a in ("vbi_version", "method", "case", "config_sha256", "seed", "Conventions",
-                  "wall_time_s"):
-            assert a in ds.attrs, (path, a)
-        assert ds.attrs["case"] == case_id
-        return dict(ds.attrs)
-
-
-def _check_figure(png, pdf):
-    assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and png.stat().st_size > 10_000, png
-    data = pdf.read_bytes()
-    assert data[:5] == b"%PDF-" and b"CreationDate" not in data, pdf
-
-
-@pytest.fixture(scope="module")
-def quick_run(quick_all):
-    """The ``all`` run on the quick config (conftest.py), shared by the tests below."""
-    return quick_all
-
-
 @pytest.mark.slow
-def test_chapter3_end_to_end(quick_run):
-    work, cfg = quick_run
+def test_chapter3_end_to_end(quick_all):
+    work, cfg = quick_all
     cases = cfg["chapters"]["chapter3"]["cases"]
     for case_id, case in cases.items():
         for method in case["methods"]:
-            attrs = _check_dataset(work / CH3 / case_id / f"{method}.nc", method, case_id)
+            attrs = check_dataset(work / CH3 / case_id / f"{method}.nc", VARIABLES[method],
+                                  case_id).attrs
             assert 0 < attrs["rule_b_time_s"] < attrs["rule_a_time_s"], (case_id, attrs)
             if method == "lhnpso":
                 assert attrs["pso_particles"] == case["samples"]["pso_particles"]
                 assert attrs["peak_lower"] <= attrs["peak_upper"]
     for table in CH3_TABLES:
-        rows = _rows(work / CH3 / "tables" / f"{table}.csv")
+        rows = read_rows(work / CH3 / "tables" / f"{table}.csv")
         assert CH3_COLUMNS <= set(rows[0]), table
         n_icr = 3 if table == "table_3_3" else 6
         assert len(rows) == n_icr * 2 * 2 * 2, (table, len(rows))  # ICR x rule x bound x contact
@@ -98,38 +74,39 @@ def test_chapter3_end_to_end(quick_run):
         assert rows[0]["config_sha256"] in md
     # linear in each mass: IAM, vertex and LHNPSO coincide (the thesis's do not)
     for table in ("table_3_4", "table_3_5", "table_3_6"):
-        for r in _rows(work / CH3 / "tables" / f"{table}.csv"):
+        for r in read_rows(work / CH3 / "tables" / f"{table}.csv"):
             np.testing.assert_allclose(float(r["lhnpso"]), float(r["iam"]), rtol=1e-9)
             np.testing.assert_allclose(float(r["vertex"]), float(r["iam"]), rtol=1e-9)
     # W depends on EI only: Tables 3.8 (E) and 3.9 (I) are equal
-    for a, b in zip(_rows(work / CH3 / "tables" / "table_3_8.csv"),
-                    _rows(work / CH3 / "tables" / "table_3_9.csv"), strict=True):
+    for a, b in zip(read_rows(work / CH3 / "tables" / "table_3_8.csv"),
+                    read_rows(work / CH3 / "tables" / "table_3_9.csv"), strict=True):
         for col in ("iam", "vertex", "lhnpso"):
             np.testing.assert_allclose(float(a[col]), float(b[col]), rtol=1e-9)
     for fig in CH3_FIGURES:
-        _check_figure(work / CH3 / "figures" / f"{fig}.png", work / CH3 / "figures" / f"{fig}.pdf")
+        check_figure(work / CH3 / "figures" / f"{fig}.png", work / CH3 / "figures" / f"{fig}.pdf")
     errata = (work / CH3 / "ERRATA.md").read_text()
     assert errata.startswith("# Chapter 3") and "E + rho: -1.000000" in errata
     assert (work / "results" / "benchmarks" / "chapter3" / "table3_10.tsv").is_file()
 
 
 @pytest.mark.slow
-def test_chapter4_end_to_end(quick_run):
-    work, cfg = quick_run
+def test_chapter4_end_to_end(quick_all):
+    work, cfg = quick_all
     cases = cfg["chapters"]["chapter4"]["cases"]
     for case_id, case in cases.items():
         for method in case["methods"]:
-            attrs = _check_dataset(work / CH4 / case_id / f"{method}.nc", method, case_id)
+            attrs = check_dataset(work / CH4 / case_id / f"{method}.nc", VARIABLES[method],
+                                  case_id).attrs
             if method == "hsm":
                 assert attrs["samples_hsm_outer"] == case["samples"]["hsm_outer"]
                 assert attrs["shard"] == "0/1"
         if case.get("times"):
-            attrs = _check_dataset(work / CH4 / case_id / "rimm_opt_lhnpso.nc",
-                                   "rimm_opt_lhnpso", case_id)
+            attrs = check_dataset(work / CH4 / case_id / "rimm_opt_lhnpso.nc",
+                                  VARIABLES["rimm_opt_lhnpso"], case_id).attrs
             assert attrs["check_max_rel_dev"] <= 1e-9
         assert not list((work / CH4 / case_id).glob("hsm.shard-*")), case_id
     for table, q in (("table_4_2", "mean"), ("table_4_3", "std")):
-        rows = _rows(work / CH4 / "tables" / f"{table}.csv")
+        rows = read_rows(work / CH4 / "tables" / f"{table}.csv")
         assert CH4_COLUMNS <= set(rows[0]), table
         assert [r["quantity"] for r in rows] == [q] * 14 + ["wall_time"]
         assert sorted({float(r["time_s"]) for r in rows[:14]}) == [1, 2, 3, 4, 5, 6, 7]
@@ -140,20 +117,20 @@ def test_chapter4_end_to_end(quick_run):
             up = [float(r["rimm"]) for r in rows[:14] if r["bound"] == "upper"]
             lo = [float(r["rimm"]) for r in rows[:14] if r["bound"] == "lower"]
             np.testing.assert_allclose(np.divide(up, lo), 1.5, rtol=1e-9)
-    rows = _rows(work / CH4 / "tables" / "rimm_vs_optimised_vs_hsm.csv")
+    rows = read_rows(work / CH4 / "tables" / "rimm_vs_optimised_vs_hsm.csv")
     assert len(rows) == 2 * 2 * 7 * 2  # contact x quantity x time x bound
     assert {r["rimm_verdict"] for r in rows} <= {"conservative", "within HSM noise",
                                                  "NOT conservative"}
     for fig in CH4_FIGURES:
-        _check_figure(work / CH4 / "figures" / f"{fig}.png", work / CH4 / "figures" / f"{fig}.pdf")
+        check_figure(work / CH4 / "figures" / f"{fig}.png", work / CH4 / "figures" / f"{fig}.pdf")
     assert (work / CH4 / "ERRATA.md").read_text().startswith("# Chapter 4")
     assert (work / "results" / "benchmarks" / "chapter4" / "table4_2" / "hsm.tsv").is_file()
 
 
 @pytest.mark.slow
-def test_hsm_shards_merge_exactly(quick_run, tmp_path):
+def test_hsm_shards_merge_exactly(quick_all, tmp_path):
     """shards: 3 -> three temporary shard files and a merge equal to the unsharded run."""
-    work, _ = quick_run
+    work, _ = quick_all
 
     def three(cfg):
         cfg["chapters"]["chapter4"]["shards"] = 3
@@ -176,10 +153,10 @@ def test_hsm_shards_merge_exactly(quick_run, tmp_path):
 
 
 @pytest.mark.slow
-def test_caching(quick_run):
+def test_caching(quick_all):
     """Nothing to do after the run; then edit one case of each kind (one dry run, since each
     costs ~7 s of DAG building) and check the exact set of planned jobs, edit by edit."""
-    work, cfg0 = quick_run
+    work, cfg0 = quick_all
     r = snakemake(work, "-n", "chapter3", "chapter4")
     assert r.returncode == 0, r.stderr[-2000:]
     assert "Nothing to be done" in r.stdout + r.stderr, planned_jobs(r.stdout + r.stderr)

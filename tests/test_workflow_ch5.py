@@ -5,7 +5,6 @@ The end-to-end tests read the one ``snakemake -j2 all`` run of conftest.py's ``q
 every run happens in a temporary directory (tests/wfhelpers.py), never in the repository.
 """
 
-import csv
 import re
 import sys
 from pathlib import Path
@@ -17,7 +16,16 @@ import yaml
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "workflow" / "scripts"))
 
-from wfhelpers import QUICK, REPO, planned_jobs, snakemake, write_config  # noqa: E402
+from wfhelpers import (  # noqa: E402
+    QUICK,
+    REPO,
+    check_dataset,
+    check_figure,
+    planned_jobs,
+    read_rows,
+    snakemake,
+    write_config,
+)
 
 CH5 = "results/chapter5"
 HYBRID = {"mean_lower", "mean_upper", "std_lower", "std_upper"}
@@ -36,54 +44,33 @@ TABLE_COLUMNS = {"table", "quantity", "time_s", "bound", "ripm", "hsm", "ripm_vs
                  "samples_hsm_inner"}
 
 
-def _rows(path):
-    with open(path, newline="") as fh:
-        return list(csv.DictReader(fh))
-
-
 def _cases():
     return yaml.safe_load(QUICK.read_text())["chapters"]["chapter5"]["cases"]
 
 
-@pytest.fixture(scope="module")
-def ch5_run(quick_all):
-    """The ``all`` run on the quick config (conftest.py), shared by the tests below."""
-    return quick_all
-
-
 @pytest.mark.slow
-def test_chapter5_end_to_end(ch5_run):
-    work, cfg = ch5_run
+def test_chapter5_end_to_end(quick_all):
+    work, cfg = quick_all
     cases = cfg["chapters"]["chapter5"]["cases"]
     for case_id, case in cases.items():
         names = ["deterministic", "deterministic_decoupled", "deterministic_analytic_coupled",
                  "ripm", "ripm2"] + (["hsm"] if "hsm" in case["methods"] else [])
         for name in names:
-            path = work / CH5 / case_id / f"{name}.nc"
-            with xr.open_dataset(path, engine="netcdf4") as ds:
-                assert VARIABLES[name] <= set(ds.data_vars), (path, list(ds.data_vars))
-                assert ds["time"].attrs["units"] == "s"
-                for v in ds.data_vars.values():
-                    assert v.attrs.get("units") and v.attrs.get("long_name"), (path, v.name)
-                    assert np.all(np.isfinite(v.values)), (path, v.name)
-                for a in ("vbi_version", "method", "case", "config_sha256", "seed",
-                          "Conventions", "wall_time_s"):
-                    assert a in ds.attrs, (path, a)
-                assert ds.attrs["case"] == case_id
-                if name in ("ripm", "ripm2", "hsm"):
-                    assert np.all(ds["mean_lower"] <= ds["mean_upper"] + 1e-15)
-                    assert np.all(ds["std_lower"] <= ds["std_upper"] + 1e-15)
-                    assert np.all(ds["std_lower"] >= 0)
-                if name == "hsm":
-                    assert int(ds.attrs["samples_hsm_inner"]) == case["samples"]["hsm_inner"]
-                    assert int(ds.attrs["superposition"]) == 0  # the real nested loop
-                if name == "ripm2":
-                    assert int(ds.attrs["perturbation_order"]) == 2
-                if name == "deterministic_decoupled":
-                    assert ds.attrs["solver"] == "decoupled" and "analytic" in ds.attrs["beam"]
+            ds = check_dataset(work / CH5 / case_id / f"{name}.nc", VARIABLES[name], case_id)
+            if name in ("ripm", "ripm2", "hsm"):
+                assert np.all(ds["mean_lower"] <= ds["mean_upper"] + 1e-15)
+                assert np.all(ds["std_lower"] <= ds["std_upper"] + 1e-15)
+                assert np.all(ds["std_lower"] >= 0)
+            if name == "hsm":
+                assert int(ds.attrs["samples_hsm_inner"]) == case["samples"]["hsm_inner"]
+                assert int(ds.attrs["superposition"]) == 0  # the real nested loop
+            if name == "ripm2":
+                assert int(ds.attrs["perturbation_order"]) == 2
+            if name == "deterministic_decoupled":
+                assert ds.attrs["solver"] == "decoupled" and "analytic" in ds.attrs["beam"]
         assert not list((work / CH5 / case_id).glob("hsm.shard-*"))  # temporary, removed
     for table in TABLES:
-        rows = _rows(work / CH5 / "tables" / f"{table}.csv")
+        rows = read_rows(work / CH5 / "tables" / f"{table}.csv")
         assert TABLE_COLUMNS <= set(rows[0]), table
         data = [r for r in rows if r["quantity"] in ("mean", "std")]
         assert len(data) == 14 and rows[-1]["quantity"] == "wall_time"
@@ -92,18 +79,15 @@ def test_chapter5_end_to_end(ch5_run):
         md = (work / CH5 / "tables" / f"{table}.md").read_text()
         assert md.startswith(f"# Table 5.{table.split('_')[-1]}:")
         assert "| thesis RIPM" in md and rows[0]["config_sha256"] in md
-    rows = _rows(work / CH5 / "tables" / "fe_coupled_vs_analytic_decoupled.csv")
+    rows = read_rows(work / CH5 / "tables" / "fe_coupled_vs_analytic_decoupled.csv")
     assert {r["case"] for r in rows} == set(cases)
     assert all(float(r["fe_coupled_max_m"]) > 0 for r in rows)
-    rows = _rows(work / CH5 / "tables" / "ripm_first_vs_second_vs_hsm.csv")
+    rows = read_rows(work / CH5 / "tables" / "ripm_first_vs_second_vs_hsm.csv")
     assert {r["case"] for r in rows} == {c for c, v in cases.items() if v.get("times")}
     assert (work / CH5 / "tables" / "ripm_first_vs_second_vs_hsm.md").read_text().startswith(
         "# RIPM (first order)")
     for fig in FIGURES:
-        png = work / CH5 / "figures" / f"{fig}.png"
-        pdf = work / CH5 / "figures" / f"{fig}.pdf"
-        assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and png.stat().st_size > 10_000
-        assert pdf.read_bytes()[:5] == b"%PDF-" and b"CreationDate" not in pdf.read_bytes()
+        check_figure(work / CH5 / "figures" / f"{fig}.png", work / CH5 / "figures" / f"{fig}.pdf")
     errata = (work / CH5 / "ERRATA.md").read_text()
     assert errata.startswith("# Chapter 5") and "Table 5.1 swaps" in errata
     bench = work / "results" / "benchmarks" / "chapter5"
@@ -111,12 +95,12 @@ def test_chapter5_end_to_end(ch5_run):
 
 
 @pytest.mark.slow
-def test_chapter5_tables_obey_the_model(ch5_run):
+def test_chapter5_tables_obey_the_model(quick_all):
     """What the thesis's tables violate, ours must satisfy (ERRATA.md)."""
-    work, _ = ch5_run
+    work, _ = quick_all
 
     def col(table, quantity, key, bound=None):
-        return np.array([float(r[key]) for r in _rows(work / CH5 / "tables" / f"{table}.csv")
+        return np.array([float(r[key]) for r in read_rows(work / CH5 / "tables" / f"{table}.csv")
                          if r["quantity"] == quantity and (bound is None or r["bound"] == bound)])
 
     # E and I act only as EI; first-order std is linear in the COV (0.05 / 0.02)
@@ -133,8 +117,8 @@ def test_chapter5_tables_obey_the_model(ch5_run):
 
 
 @pytest.mark.slow
-def test_chapter5_caching(ch5_run):
-    work, _ = ch5_run
+def test_chapter5_caching(quick_all):
+    work, _ = quick_all
     r = snakemake(work, "-n", "chapter5")
     assert r.returncode == 0, r.stderr[-2000:]
     assert "Nothing to be done" in r.stdout + r.stderr, planned_jobs(r.stdout + r.stderr)
@@ -202,7 +186,7 @@ def test_hsm_shard_merge_is_exact(tmp_path):
 
 def test_hsm_merge_checks_its_shards(half_car_case):
     """merge(): any order gives the same result; shards of different cases are refused."""
-    import chapter5_hsm
+    import hsm as hsm_script
 
     from vbi.methods import run_method
 
@@ -216,14 +200,14 @@ def test_hsm_merge_checks_its_shards(half_car_case):
     case = validate_case(case)
     whole = run_method(case, "hsm", case_id="c")
     parts = [run_method(case, "hsm", case_id="c", shard=(i, 3)) for i in range(3)]
-    merged = chapter5_hsm.merge(parts[::-1])
+    merged = hsm_script.merge(parts[::-1])
     for v in HYBRID:
         np.testing.assert_array_equal(merged[v].values, whole[v].values)
     other = run_method(dict(case, seed=8), "hsm", case_id="c", shard=(2, 3))
     with pytest.raises(ValueError, match="cannot be merged"):
-        chapter5_hsm.merge(parts[:2] + [other])
+        hsm_script.merge(parts[:2] + [other])
     with pytest.raises(ValueError, match="are not 0..2"):
-        chapter5_hsm.merge(parts[:2])
+        hsm_script.merge(parts[:2])
 
 
 def test_optional_rough_case_is_valid():

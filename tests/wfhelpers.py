@@ -5,12 +5,15 @@ Every run uses ``python -m snakemake --snakefile <repo>/workflow/Snakefile --dir
 --configfile <tmp>/cfg.yaml`` so nothing is written into the repository.
 """
 
+import csv
 import os
 import re
 import subprocess
 import sys
 from pathlib import Path
 
+import numpy as np
+import xarray as xr
 import yaml
 
 REPO = Path(__file__).resolve().parents[1]
@@ -47,3 +50,33 @@ def planned_jobs(output: str) -> list[tuple[str, str]]:
             w = re.search(r"^\s+wildcards: (.*)$", block, re.M)
             jobs.append((m.group(1), w.group(1).strip() if w else ""))
     return jobs
+
+
+def read_rows(path) -> list[dict]:
+    """The rows of a CSV table as dicts."""
+    with open(path, newline="", encoding="utf-8") as fh:
+        return list(csv.DictReader(fh))
+
+
+def check_dataset(path: Path, variables: set, case_id: str) -> xr.Dataset:
+    """Assert SPEC.md's NetCDF contract for one result (its ``variables``, units and long
+    names, finite values, provenance attributes, the case id); return it loaded."""
+    assert path.is_file(), path
+    with xr.open_dataset(path, engine="netcdf4") as ds:
+        assert variables <= set(ds.data_vars), (path, list(ds.data_vars))
+        assert ds["time"].attrs["units"] == "s"
+        for v in ds.data_vars.values():
+            assert v.attrs.get("units") and v.attrs.get("long_name"), (path, v.name)
+            assert np.all(np.isfinite(v.values)), (path, v.name)
+        for a in ("vbi_version", "method", "case", "config_sha256", "seed", "Conventions",
+                  "wall_time_s"):
+            assert a in ds.attrs, (path, a)
+        assert ds.attrs["case"] == case_id
+        return ds.load()
+
+
+def check_figure(png: Path, pdf: Path) -> None:
+    """A real PNG and a PDF without a creation date (byte-stable reruns)."""
+    assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and png.stat().st_size > 10_000, png
+    data = pdf.read_bytes()
+    assert data[:5] == b"%PDF-" and b"CreationDate" not in data, pdf
