@@ -10,25 +10,23 @@ Outside Snakemake::
     python workflow/scripts/chapter2_errata.py OUT.md results/chapter2/tables/*.csv
 """
 
-import csv
 import math
 import sys
 from pathlib import Path
 
-from wfutil import run_logged, setup_logging
+from wfutil import (
+    read_rows as _read,
+    run_logged,
+    setup_logging,
+    to_float as _f,
+    value_range as _rng,
+)
 
 from vbi.report import atomic_write_text, thesis_values
 
 TIMES = (1.6, 2.8, 3.6, 4.4)
 
 
-def _read(path) -> list[dict]:
-    with open(path, newline="", encoding="utf-8") as fh:
-        return list(csv.DictReader(fh))
-
-
-def _f(x) -> float:
-    return float(x) if x not in ("", None) else math.nan
 
 
 def _std(rows, col) -> dict[float, float]:
@@ -38,14 +36,6 @@ def _std(rows, col) -> dict[float, float]:
 def _wall(rows) -> dict:
     return next((r for r in rows if r["quantity"] == "wall_time"), {})
 
-
-def _rng(vals, fmt="{:.3g}") -> str:
-    vals = [v for v in vals if math.isfinite(v)]
-    if not vals:
-        return "n/a"
-    lo, hi = min(vals), max(vals)
-    return fmt.format(lo) if fmt.format(lo) == fmt.format(hi) else (
-        f"{fmt.format(lo)}-{fmt.format(hi)}")
 
 
 def build(tables: dict[str, list[dict]], comparison: list[dict], vbi_version: str) -> str:

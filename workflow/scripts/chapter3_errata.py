@@ -11,13 +11,19 @@ Outside Snakemake::
     python workflow/scripts/chapter3_errata.py SPEC.json OUT.md tables/*.csv iam.nc...
 """
 
-import csv
 import math
 import sys
 from pathlib import Path
 
 import numpy as np
-from wfutil import load_results, run_logged, setup_logging
+from wfutil import (
+    load_results,
+    read_rows as _read,
+    run_logged,
+    setup_logging,
+    to_float as _f,
+    value_range as _rng,
+)
 
 from vbi.report import atomic_write_text, thesis_bounds
 
@@ -26,13 +32,6 @@ PARAMS = {"3.4": "m1", "3.5": "m2", "3.6": "m_v", "3.7": "rho", "3.8": "E", "3.9
 CONTACT_TEXT = {"single_point": "single-point load (Eq 3.13)", "axles": "two axle loads"}
 
 
-def _read(path) -> list[dict]:
-    with open(path, newline="", encoding="utf-8") as fh:
-        return list(csv.DictReader(fh))
-
-
-def _f(x) -> float:
-    return float(x) if x not in ("", None) else math.nan
 
 
 def _sel(rows, **kw):
@@ -43,14 +42,6 @@ def _one(rows, **kw):
     sel = _sel(rows, **kw)
     return sel[0] if sel else None
 
-
-def _rng(vals, fmt="{:.3g}") -> str:
-    vals = [v for v in vals if math.isfinite(v)]
-    if not vals:
-        return "n/a"
-    lo, hi = min(vals), max(vals)
-    return fmt.format(lo) if fmt.format(lo) == fmt.format(hi) else (
-        f"{fmt.format(lo)} to {fmt.format(hi)}")
 
 
 def _thesis_elasticity(table: str, icr: float = 0.01) -> float:

@@ -12,41 +12,22 @@ Outside Snakemake::
     python workflow/scripts/chapter5_errata.py SPEC.json OUT.md tables/*.csv NC...
 """
 
-import csv
-import math
 import sys
 from pathlib import Path
 
 import numpy as np
-from wfutil import load_results, run_logged, setup_logging
+from wfutil import (
+    load_results,
+    max_rel_dev,
+    read_rows as _read,
+    run_logged,
+    setup_logging,
+    to_float as _f,
+    value_range as _rng,
+)
 
 from vbi.report import atomic_write_text, thesis_rows
 from vbi.vehicles import G_ACC
-
-
-def _read(path) -> list[dict]:
-    with open(path, newline="", encoding="utf-8") as fh:
-        return list(csv.DictReader(fh))
-
-
-def _f(x) -> float:
-    return float(x) if x not in ("", None) else math.nan
-
-
-def _rng(vals, fmt="{:.3g}") -> str:
-    vals = [v for v in vals if math.isfinite(v)]
-    if not vals:
-        return "n/a"
-    lo, hi = min(vals), max(vals)
-    return fmt.format(lo) if fmt.format(lo) == fmt.format(hi) else (
-        f"{fmt.format(lo)} to {fmt.format(hi)}")
-
-
-def _rel(a, b, floor=1e-6) -> float:
-    """Largest |a / b - 1| where |b| exceeds ``floor`` times its maximum."""
-    a, b = np.asarray(a, float), np.asarray(b, float)
-    ok = np.abs(b) > floor * np.max(np.abs(b))
-    return float(np.max(np.abs(a[ok] / b[ok] - 1))) if ok.any() else math.nan
 
 
 def _thesis(table):
@@ -72,6 +53,10 @@ def static_deflection(P, a, x, L, EI):
 
 def _data(tables, t, q):
     return [r for r in tables.get(t, []) if r["quantity"] == q]
+
+
+def _rel(a, b) -> float:
+    return max_rel_dev(a, b, floor=1e-6)
 
 
 def build(spec, tables, comparison, orders, res, vbi_version) -> str:

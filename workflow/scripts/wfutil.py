@@ -4,6 +4,7 @@
 from __future__ import annotations
 
 import logging
+import math
 import os
 import sys
 from pathlib import Path
@@ -40,6 +41,37 @@ def load_results(paths) -> dict[str, dict[str, object]]:
     for p in map(Path, paths):
         out.setdefault(p.parent.name, {})[p.stem] = read_dataset(p)
     return out
+
+
+def read_rows(path) -> list[dict[str, str]]:
+    """The rows of a CSV table (as the table scripts write them) as dicts."""
+    import csv
+
+    with open(path, newline="", encoding="utf-8") as fh:
+        return list(csv.DictReader(fh))
+
+
+def to_float(x) -> float:
+    """A CSV cell as a float; an empty cell is NaN."""
+    return float(x) if x not in ("", None) else math.nan
+
+
+def value_range(vals, fmt: str = "{:.3g}") -> str:
+    """"lo to hi" of the finite values (one value if they print alike; "n/a" if none)."""
+    vals = [v for v in vals if math.isfinite(v)]
+    if not vals:
+        return "n/a"
+    lo, hi = fmt.format(min(vals)), fmt.format(max(vals))
+    return lo if lo == hi else f"{lo} to {hi}"
+
+
+def max_rel_dev(a, b, floor: float = 1e-12) -> float:
+    """Largest |a / b - 1| where |b| exceeds ``floor`` times its maximum (NaN if nowhere)."""
+    import numpy as np
+
+    a, b = np.asarray(a, float), np.asarray(b, float)
+    ok = np.abs(b) > floor * np.max(np.abs(b))
+    return float(np.max(np.abs(a[ok] / b[ok] - 1))) if ok.any() else math.nan
 
 
 def run_logged(logger: logging.Logger, func, *args, **kwargs):
