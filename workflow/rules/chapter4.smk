@@ -121,7 +121,7 @@ if CH4_SHARDS == 1:
         benchmark:
             "results/benchmarks/chapter4/{case}/hsm.tsv"
         script:
-            "../scripts/chapter4_hsm.py"
+            "../scripts/hsm.py"
 
 else:
 
@@ -147,7 +147,7 @@ else:
         benchmark:
             f"results/benchmarks/chapter4/{{case}}/hsm.shard-{{i}}-of-{CH4_SHARDS}.tsv"
         script:
-            "../scripts/chapter4_hsm.py"
+            "../scripts/hsm.py"
 
     rule chapter4_hsm_merge:
         """Merge the HSM shards of one case: min of lower, max of upper bounds (exact)."""
@@ -166,7 +166,7 @@ else:
         log:
             "results/logs/chapter4/{case}/hsm_merge.log",
         script:
-            "../scripts/chapter4_hsm.py"
+            "../scripts/hsm.py"
 
 
 rule chapter4_optimised:

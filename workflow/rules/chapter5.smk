@@ -143,7 +143,7 @@ if CH5_SHARDS == 1:
         benchmark:
             "results/benchmarks/chapter5/{case}/hsm.tsv"
         script:
-            "../scripts/chapter5_hsm.py"
+            "../scripts/hsm.py"
 
 else:
 
@@ -169,7 +169,7 @@ else:
         benchmark:
             f"results/benchmarks/chapter5/{{case}}/hsm.shard-{{i}}-of-{CH5_SHARDS}.tsv"
         script:
-            "../scripts/chapter5_hsm.py"
+            "../scripts/hsm.py"
 
     rule chapter5_hsm_merge:
         """Merge the HSM shards of one case: min of lower, max of upper bounds (exact)."""
@@ -188,7 +188,7 @@ else:
         log:
             "results/logs/chapter5/{case}/hsm_merge.log",
         script:
-            "../scripts/chapter5_hsm.py"
+            "../scripts/hsm.py"
 
 
 # -- tables ---------------------------------------------------------------------------------

@@ -1,28 +1,30 @@
-"""Hybrid simulation method (HSM) of one Chapter 5 case on the coupled FE model: one shard, or
-the exact merge of all shards (rules ``chapter5_hsm`` / ``chapter5_hsm_merge``).
+"""Hybrid simulation method (HSM) of one Chapter 4 or 5 case: one shard, or the exact merge of
+all shards (rules ``chapter4_hsm`` / ``chapter4_hsm_merge``, ``chapter5_hsm`` /
+``chapter5_hsm_merge``).
 
 ``mode: shard`` runs ``vbi.methods.run_method(case, 'hsm', shard=(i, N))``: the i-th of N
 contiguous slices of the outer samples (the ``2^m`` interval vertices first, then uniform
-interior points), each with the full inner Monte Carlo of the random parameters, by the
-nested loop itself (every outer x inner sample is one coupled Newmark run of the FE model,
-batched). Every shard draws the same outer sample set and the same inner samples (seeded,
-common random numbers), so the bounds over all outer samples are the elementwise min of the
-shards' lower and max of their upper bounds: ``mode: merge`` applies
-:func:`vbi.uq.hybrid.merge_hsm` and writes ``hsm.nc``. The merge is exact; the result equals
-an unsharded run bit for bit when every solver call holds one outer sample (``hsm_inner >=
-1000``, hsm's batch: the full configuration's table cases) and to round-off otherwise (several
-outer samples then share a batched call, grouped from each shard's first sample).
+interior points), each with the full inner Monte Carlo of the random parameters (by
+superposition where the model is linear in the load, Chapter 4; else by the nested loop
+itself, every outer x inner sample one batched coupled Newmark run, Chapter 5). Every shard
+draws the same outer sample set and the same inner samples (seeded, common random numbers),
+so the bounds over all outer samples are the elementwise min of the shards' lower and max of
+their upper bounds: ``mode: merge`` applies :func:`vbi.uq.hybrid.merge_hsm` and writes
+``hsm.nc``. The merge is exact; in the nested loop the result equals an unsharded run bit for
+bit when every solver call holds one outer sample (``hsm_inner >= 1000``, hsm's batch) and to
+round-off otherwise (several outer samples then share a batched call, grouped from each
+shard's first sample).
 
 Outside Snakemake::
 
-    python workflow/scripts/chapter5_hsm.py shard config/quick.yaml table5_3 OUT.nc [I N]
-    python workflow/scripts/chapter5_hsm.py merge OUT.nc SHARD.nc...
+    python workflow/scripts/hsm.py shard config/quick.yaml table5_3 OUT.nc [I N]
+    python workflow/scripts/hsm.py merge OUT.nc SHARD.nc...
 """
 
 import sys
 import time
 
-from wfutil import run_logged, setup_logging
+from wfutil import run_logged, setup_logging, workflow_case
 
 VARS = ("mean_lower", "mean_upper", "std_lower", "std_upper")
 #: attributes that must agree between the shards of one HSM
@@ -99,7 +101,7 @@ def merge_shards(shard_paths, out_path, logger) -> None:
 
 
 def _snakemake_main(smk) -> None:
-    logger = setup_logging(smk.log[0] if smk.log else None, "chapter5_hsm")
+    logger = setup_logging(smk.log[0] if smk.log else None, "hsm")
     if smk.params.mode == "merge":
         run_logged(logger, merge_shards, list(smk.input), smk.output[0], logger)
     else:
@@ -108,16 +110,15 @@ def _snakemake_main(smk) -> None:
 
 
 def _cli(argv) -> None:
-    logger = setup_logging(None, "chapter5_hsm")
+    logger = setup_logging(None, "hsm")
     if argv[0] == "merge":
         merge_shards(argv[2:], argv[1], logger)
         return
     from vbi.config import iter_cases, load_config
 
     _, config, case_id, out, *shard = argv
-    case = next(c for ch, cid, c in iter_cases(load_config(config))
-                if ch == "chapter5" and cid == case_id)
-    case = {k: v for k, v in case.items() if k not in ("label", "thesis")}
+    case = next(workflow_case(c) for _, cid, c in iter_cases(load_config(config))
+                if cid == case_id)
     run_shard(case, case_id, [int(x) for x in shard] or [0, 1], out, logger)
 
 
