@@ -11,6 +11,13 @@ import numpy as np
 
 import vbi
 
+#: half car of thesis Tables 3.2/4.1 (Table 5.1 with Table 3.2's I_v, a1, a2, S) and the
+#: Chapters 3-5 bridge (FE cases add n_elements)
+HALF_CAR = dict(model="half_car", m1=1000.0, m2=1500.0, m_v=17800.0, I_v=1.5e5, k_s1=2.5e6,
+                k_s2=4.2e6, k_t1=5.2e6, k_t2=7.2e6, c_s1=9000.0, c_s2=9600.0, c_t1=920.0,
+                c_t2=960.0, a1=0.52, a2=0.48, S=4.27)
+BRIDGE_3 = dict(L=40.0, E=3.3e10, I=0.16, rho=7800.0, zeta=0.05, n_modes=10)
+
 CPU = [0.0]  # CPU time of the best timed run of the last best_time() call
 
 

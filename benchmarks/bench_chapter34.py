@@ -33,7 +33,9 @@ from vbi.uq.interval import half_widths, lhnpso_bounds
 
 sys.path.insert(0, str(Path(__file__).parent))
 from _common import (  # noqa: E402
+    BRIDGE_3,
     CPU,
+    HALF_CAR,
     best_time,
     environment,
     fmt_s,
@@ -43,10 +45,7 @@ from _common import (  # noqa: E402
     status,
 )
 
-HALF_CAR = dict(model="half_car", m1=1000.0, m2=1500.0, m_v=17800.0, I_v=1.5e5, k_s1=2.5e6,
-                k_s2=4.2e6, k_t1=5.2e6, k_t2=7.2e6, c_s1=9000.0, c_s2=9600.0, c_t1=920.0,
-                c_t2=960.0, a1=0.52, a2=0.48, S=4.27)
-BRIDGE = dict(L=40.0, E=3.3e10, I=0.16, rho=7800.0, zeta=0.05, n_modes=10)
+BRIDGE = dict(BRIDGE_3)
 
 
 def case(speed, dt, contact):
