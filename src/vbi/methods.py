@@ -11,13 +11,10 @@ from collections.abc import Mapping
 import numpy as np
 import xarray as xr
 
+from vbi.config import METHODS
 from vbi.io import make_dataset
 from vbi.model import build_model
 from vbi.uq import hybrid, interval, mcsm, rvfmm
-
-METHODS = ("deterministic", "mcsm", "rvfmm", "rvfmm2", "iam", "vertex", "lhnpso",
-           "mcsm_interval", "rimm", "ripm", "hsm", "rimm_opt", "ripm2")
-IMPLEMENTED = METHODS
 
 
 def random_std(case: Mapping, model) -> dict[str, float]:
@@ -45,8 +42,6 @@ def run_method(case: Mapping, method: str, *, case_id: str = "case", progress: b
     """
     if method not in METHODS:
         raise ValueError(f"method: unknown method {method!r}; allowed: {', '.join(METHODS)}")
-    if method not in IMPLEMENTED:
-        raise NotImplementedError(f"method {method!r} is not implemented in this vbi version")
     case = dict(case)
     if solver is not None:
         case["solver"] = solver
