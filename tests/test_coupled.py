@@ -551,6 +551,42 @@ def test_model_hessian_coupled_is_second_order_ddm(contact):
             assert np.abs(H[0, i, j] - ref[0, i, j]).max() < 3e-6 * scale, (names[i], names[j])
 
 
+@pytest.mark.parametrize("batch", [1, 3, 12])  # dense kernel (<= 8 samples) and block path
+def test_model_derivatives_one_run_equals_separate_calls(batch):
+    """Model.derivatives (one coupled run: response, first-order DDM and the asked
+    second-order pairs) gives the numbers of Model.response, .jacobian and .hessian called
+    one by one: the full block, a mixed random x interval list of pairs, first order only;
+    the composed path of a model without it (vbi.model.taylor_terms) gives them too."""
+    from vbi.model import taylor_terms
+
+    model = fe_half_car_model()
+    names = list(RANDOM5 + INTERVAL5)
+    theta = None
+    if batch > 1:
+        u = np.linspace(-1.0, 1.0, batch)
+        theta = {"m1": model.nominal["m1"] * (1 + 0.1 * u),
+                 "m_v": model.nominal["m_v"] * (1 - 0.1 * u)}
+    W0, J0, H0 = model.response(theta), model.jacobian(names, theta), model.hessian(names, theta)
+    idx = [(names.index(a), names.index(b)) for a, b in MIXED5]
+    for second, H_ref in ((True, H0), (MIXED5, np.stack([H0[:, i, j] for i, j in idx], 1)),
+                          (False, None)):
+        W, J, H = model.derivatives(names, theta, second)
+        for got, ref in ((W, W0), (J, J0), (H, H_ref)):
+            if ref is None:
+                assert got is None
+                continue
+            assert got.shape == ref.shape
+            scale = np.abs(ref).max(axis=-1, keepdims=True)
+            assert np.all(np.abs(got - ref) <= 1e-12 * scale + 1e-300)
+
+    class Composed:  # only the three calls (e.g. a quantity of interest)
+        response, jacobian, hessian = model.response, model.jacobian, model.hessian
+
+    W, J, H = taylor_terms(Composed(), names, theta, MIXED5)
+    assert np.array_equal(W, W0) and np.array_equal(J, J0)
+    assert np.array_equal(H, np.stack([H0[:, i, j] for i, j in idx], 1))
+
+
 @pytest.mark.parametrize("case", ["quarter_car_rough", "half_car_fe", "point_loads"])
 def test_dense_kernel_equals_block_elimination(case):
     """The dense small-batch kernel (assembled matrices, predictor-solve-corrector folded into

@@ -308,6 +308,45 @@ class Model:
             raise ValueError(f"{ROAD_SEED}: not a sensitivity parameter (an integer seed)")
         return self.engine.hessian(names, *self._params(theta))
 
+    def derivatives(self, names: Sequence[str], theta: Mapping | None = None,
+                    second: bool | Sequence[tuple[str, str]] = False):
+        """The response with its first and (``second``) second derivatives at ``theta``:
+        ``(W (batch, n_out), J (batch, k, n_out), H)``, ``H`` ``None`` (``second=False``),
+        the symmetric ``(batch, k, k, n_out)`` block (``True``) or ``(batch, n_pairs, n_out)``
+        for a list of name pairs (e.g. the mixed random x interval block of Eq 4.4).
+
+        The same numbers as :meth:`response`, :meth:`jacobian` and :meth:`hessian`; the
+        coupled solver gets them from one Newmark run (the DDM levels are advanced beside
+        the response, and only the asked pairs), the others from those three calls."""
+        names = list(names)
+        if ROAD_SEED in names:
+            raise ValueError(f"{ROAD_SEED}: not a sensitivity parameter (an integer seed)")
+        one_run = getattr(self.engine, "derivatives", None)
+        if one_run is not None and names:
+            return one_run(names, *self._params(theta), second)
+        return _composed(self, names, theta, second)
+
+
+def taylor_terms(model, names: Sequence[str], theta: Mapping | None = None,
+                 second: bool | Sequence[tuple[str, str]] = False):
+    """``(W, J, H)`` as :meth:`Model.derivatives` for any model with ``response``,
+    ``jacobian`` and ``hessian`` (e.g. a quantity of interest of :mod:`vbi.uq.qoi`), from
+    those three calls; a :class:`Model` answers by its own :meth:`Model.derivatives`."""
+    if isinstance(model, Model):
+        return model.derivatives(names, theta, second)
+    return _composed(model, list(names), theta, second)
+
+
+def _composed(model, names, theta, second):
+    W, J = model.response(theta), model.jacobian(names, theta)
+    if second is False:
+        return W, J, None
+    H = model.hessian(names, theta)
+    if second is True:
+        return W, J, H
+    idx = [(names.index(a), names.index(b)) for a, b in second]
+    return W, J, np.stack([H[:, i, j] for i, j in idx], axis=1)
+
 
 def _col(a):
     """Scalar or (nb,) array -> broadcastable against (nb, nt)."""
@@ -714,6 +753,24 @@ class CoupledEngine:
             return H if H.shape[0] == nb else np.broadcast_to(H, (nb,) + H.shape[1:])
         k = len(names)
         return self._flat(res.d2_response, nb, (k, k))
+
+    def derivatives(self, names, p, nb, second=False):
+        """Response, DDM first and second derivatives from one run (Model.derivatives)."""
+        pairs = second if second is True or second is False else [tuple(q) for q in second]
+        res = self.simulate(p, sensitivities=names, second_order=pairs, histories=False)
+        k = len(names)
+        lead2 = None if second is False else (k, k) if second is True else (len(pairs),)
+        if self.model.legacy:
+            nt = self.model.time.size
+            W = np.broadcast_to(res.deflection, (nb, nt))
+            J = np.broadcast_to(res.d_deflection, (nb, k, nt))
+            H = None if lead2 is None else np.broadcast_to(res.d2_deflection,
+                                                            (nb,) + lead2 + (nt,))
+            return W, J, H
+        W = self._flat(res.response, nb)
+        J = self._flat(res.d_response, nb, (k,))
+        H = None if lead2 is None else self._flat(res.d2_response, nb, lead2)
+        return W, J, H
 
 
 ENGINES = {"decoupled": DecoupledEngine, "coupled": CoupledEngine}

@@ -69,6 +69,11 @@ class _Dense:
         self.E = np.zeros((nc, N))  # tyre DOF selectors e_a
         for i, d in enumerate(S.dofs):
             self.E[i, nm + d] = 1.0
+        # the effective matrix without the tyres, A_0 = M + gamma dt C_0 + beta dt^2 K_0:
+        # constant, inverted once; each node's A_k is A_0 plus the rank-n_c tyre coupling
+        self.A0i = np.linalg.inv(self.M + S.gdt * self.C0 + S.bdt2 * self.K0)  # (B, N, N)
+        self.kap = S.gdt * self.c + S.bdt2 * self.k  # (B, nc)
+        self.chb = S.bdt2 * self.c
         self.d1 = self._derivs(dA) if self.K else None
         if self.P:
             self.d2, self.dc = self._derivs(d2["d2A"]), self._derivs(d2["cross"])
@@ -95,8 +100,15 @@ class _Dense:
             F_k = [Phi_f^T P; G] - sum_a b_a (k_a r_a + c_a v r_a')
 
         with ``b_a = [-phi_a; e_a]`` and ``p_a = [v phi_a'; 0]`` (tyre deflection
-        ``s_a = b_a^T z + r_a``, rate ``s_a' = b_a^T z' - p_a^T z + v r_a'``).
+        ``s_a = b_a^T z + r_a``, rate ``s_a' = b_a^T z' - p_a^T z + v r_a'``). The effective
+        matrix ``A_k = A_0 + U V^T`` (``U = [b_a]``, ``V = [kap_a b_a - ch_a p_a]``,
+        ``kap = gamma dt c + beta dt^2 k``, ``ch = beta dt^2 c``) is inverted by the
+        Sherman-Morrison-Woodbury identity from the constant ``A_0^-1``:
+        ``A_k^-1 = A_0^-1 - X (I + V^T X)^-1 V^T A_0^-1``, ``X = A_0^-1 U``. The corrector
+        ``Cr = [beta dt^2 I | gamma dt I | I]`` is applied as the three scalings it is.
         """
+        from vbi.solvers.newmark import _inverse
+
         S, N, nm, nc = self.S, self.N, self.S.nm, self.S.nc
         sl = slice(k0, k0 + self.blk)
         W, Phi_f, r, rs = (a[sl] for a in S.geo._arrive[:4])
@@ -111,23 +123,37 @@ class _Dense:
             r, rs = np.moveaxis(r, -1, 1), np.moveaxis(rs, -1, 1)  # (m, B, nc)
         else:
             r, rs = r[..., 0], rs[..., 0]  # (m, nc)
-        C = self.C0 + np.einsum("bA,mAi,mAj->mbij", self.c, Bv, Bv)
-        K = (self.K0 + np.einsum("mAi,bA,mAj->mbij", Bv, self.k, Bv)
-             - np.einsum("mAi,bA,mAj->mbij", Bv, self.c, Pv))
+        BvT = np.swapaxes(Bv, -1, -2)[:, None]  # (m, 1, N, nc)
+        cB = self.c[None, :, :, None] * Bv[:, None]  # (m, B, nc, N): c_a b_a^T
+        C = self.C0 + BvT @ cB
+        K = self.K0 + BvT @ (self.k[None, :, :, None] * Bv[:, None]
+                             - self.c[None, :, :, None] * Pv[:, None])
         if per_sample:
-            F = (self.G - np.einsum("mAi,bA,mbA->mbi", Bv, self.k, r)
-                 - np.einsum("mAi,bA,mbA->mbi", Bv, self.c, rs))
+            load = self.k * r + self.c * rs  # (m, B, nc)
         else:
-            F = (self.G - np.einsum("mAi,bA,mA->mbi", Bv, self.k, r)
-                 - np.einsum("mAi,bA,mA->mbi", Bv, self.c, rs))
+            load = self.k[None] * r[:, None] + self.c[None] * rs[:, None]
+        F = self.G - (load[..., None, :] @ Bv[:, None])[..., 0, :]  # (m, B, N)
         if S.F:
             F[..., :nm] += np.einsum("mfj,bf->mbj", Phi_f, self.Pf)
-        AiT = np.swapaxes(np.linalg.inv(self.M + S.gdt * C + S.bdt2 * K), -1, -2)
-        tr = lambda X: np.swapaxes(X, -1, -2)  # noqa: E731
+        # A_k^-1 by Woodbury (rank n_c): no (N, N) inversion per node
+        Vt = (self.kap[None, :, :, None] * Bv[:, None]
+              - self.chb[None, :, :, None] * Pv[:, None])  # (m, B, nc, N)
+        if nc:
+            X = self.A0i @ BvT  # (m, B, N, nc)
+            Sm = np.eye(nc) + Vt @ X  # (m, B, nc, nc); batch last for _inverse
+            Sinv = np.moveaxis(_inverse(np.moveaxis(Sm, 1, -1)), -1, 1)
+            Ai = self.A0i - X @ (Sinv @ (Vt @ self.A0i))
+        else:  # moving forces only: A_k = A_0
+            Ai = np.broadcast_to(self.A0i, (m,) + self.A0i.shape)
+        AiT = np.swapaxes(Ai, -1, -2)
+        tr = lambda X_: np.swapaxes(X_, -1, -2)  # noqa: E731
         H = -np.concatenate([tr(K), tr(C + S.dt * K), tr(S.c2 * C + S.c1 * K)], axis=-2)
-        self._AiCr = AiT @ self.Cr  # (m, B, N, 3N): pseudo-load -> state increment
-        self._T = self.Pred + (H @ AiT) @ self.Cr  # (m, B, 3N, 3N): T_k
-        self._e = ((F[..., None, :] @ AiT) @ self.Cr)[..., 0, :]  # (m, B, 3N)
+        cr = (S.bdt2, S.gdt, 1.0)
+        self._AiCr = np.concatenate([c_ * AiT for c_ in cr], axis=-1)  # (m, B, N, 3N)
+        Y = H @ AiT  # (m, B, 3N, N)
+        self._T = self.Pred + np.concatenate([c_ * Y for c_ in cr], axis=-1)  # T_k
+        e = (F[..., None, :] @ AiT)[..., 0, :]  # (m, B, N)
+        self._e = np.concatenate([c_ * e for c_ in cr], axis=-1)  # (m, B, 3N)
         Sk = np.zeros((m, 3 * N, 2 * nc))  # [u; v; a] -> [s - r, s' - v r']
         Sk[:, :N, :nc] = tr(Bv)
         Sk[:, :N, nc:] = -tr(Pv)

@@ -92,11 +92,12 @@ def perturbation_terms(model, random_std: Mapping[str, float], dy: Mapping[str, 
         return (W, np.einsum("c,ict->it", c0, dB), dc @ B0,
                 np.einsum("jc,ict->ijt", dc, dB))
     names = rn + yn
-    W = model.response(at)[0].real
-    J = model.jacobian(names, at)[0]
-    H = model.hessian(names, at)[0]
+    from vbi.model import taylor_terms
+
+    W, J, H = taylor_terms(model, names, at, [(a, b) for a in rn for b in yn])
     kr = len(rn)
-    return W, J[:kr], J[kr:], H[:kr, kr:]
+    J = J[0]
+    return W[0].real, J[:kr], J[kr:], H[0].reshape((kr, len(yn)) + H.shape[2:])
 
 
 def _complex_step(fun, model, names, h_rel=1e-30):
@@ -193,11 +194,12 @@ def inner_moments(model, random_std: Mapping[str, float], y: Mapping[str, np.nda
     ``(n_y, nt)`` each. First order: ``W(y)`` and ``sum_i sigma_i^2 (dW/dx_i(y))^2``."""
     names = list(random_std)
     sig = np.array([float(random_std[k]) for k in names])[None, :, None]
-    W = model.response(y).real
-    J = model.jacobian(names, y)
+    from vbi.model import taylor_terms
+
+    W, J, H = taylor_terms(model, names, y, order == 2)
+    W = W.real
     var = np.sum((J * sig) ** 2, axis=1)
     if order == 2:
-        H = model.hessian(names, y)
         s2 = sig[0, :, 0] ** 2
         W = W + 0.5 * np.einsum("yiit,i->yt", H, s2)
         var = var + 0.5 * np.einsum("yijt,i,j->yt", H**2, s2, s2)
