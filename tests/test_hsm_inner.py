@@ -126,7 +126,7 @@ def test_quadrature_hsm_superposition_equals_nested_loop(half_car_case):
         b = hsm(m, sig, dy, n_outer=10, seed=5, keep_outer=True, inner_rule=rule,
                 inner_level=level, fast=False, batch_size=64, nested_batch=64)
         assert a.info["superposition"] and not b.info["superposition"]
-        assert b.info["model_runs"] == 10 * (a.info["n_inner"] + 1)
+        assert b.info["model_runs"] == 10 * a.info["n_inner"]
         tol = 1e-10 * np.abs(a.outer_mean).max()
         assert_allclose(a.outer_mean, b.outer_mean, rtol=1e-10, atol=tol)
         assert_allclose(a.outer_std, b.outer_std, rtol=1e-7, atol=tol)

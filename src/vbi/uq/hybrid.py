@@ -498,13 +498,15 @@ def hsm(model, random_std: Mapping[str, float], dy: Mapping[str, float], *,
         go = max(1, nested // bi)
         for yo in _outer_chunks(model, dy, n_outer, seed, lo_o, hi_o, go):
             g = next(iter(yo.values())).size
-            W0 = model.response(yo).real  # shift: inner mean point
-            acc = StreamingMoments(W0) if inner.rule == "mc" else _WeightedMoments(W0)
+            acc = None
             for xs, w in inner.chunks(bi):
                 b = next(iter(xs.values())).size
                 th = {k: np.repeat(v, g) for k, v in xs.items()}
                 th.update({k: np.tile(v, b) for k, v in yo.items()})
                 r = model.response(th).real.reshape(b, g, -1)
+                if acc is None:  # shift: each outer sample's response at the first inner point
+                    kind = StreamingMoments if inner.rule == "mc" else _WeightedMoments
+                    acc = kind(r[0].copy())  # a copy: the chunk is not held
                 if w is None:
                     acc.update(r)
                 else:
@@ -517,7 +519,7 @@ def hsm(model, random_std: Mapping[str, float], dy: Mapping[str, float], *,
     info = {"n_outer": n_all, "n_inner": ni, "shard": shard, "outer_range": (lo_o, hi_o),
             "superposition": bool(use_fast), "inner_rule": inner.rule,
             "inner_level": None if inner.rule == "mc" else int(inner_level),
-            "model_runs": ni if use_fast else no * (ni + 1)}
+            "model_runs": ni if use_fast else no * ni}
     outer = [np.concatenate(k) for k in kept] if keep_outer else [None, None]
     return HSMResult(*bounds, info, *outer)
 
