@@ -866,12 +866,13 @@ studies:
       # weight at x = v t, the reading that reproduces the thesis's printed means (Table 5.3
       # is Table 4.2's single-point result).
       # HSM: the two-contact model by the nested simulation itself (every outer x inner sample
-      # a coupled FE run of ~4 ms): 8 outer samples (the vertices of the box, where the
-      # extremes sit) x 500 inner for the table cases, x 200 for the figure-only cases; each
-      # bound's standard error is printed in the tables. The single-point twins are linear in
-      # the one moving force, so their HSM runs by superposition at the thesis's own scale,
-      # 10,000 outer x 10,000 inner (about 12 s a case). Raise the two-contact sizes with
-      # config/examples/chapter5_hsm_24x2000.yaml, or use samples.hsm_inner_rule.
+      # a coupled FE run of ~6 ms): 8 outer samples (the vertices of the box, where the
+      # extremes sit) x 200 inner Monte Carlo samples in every case. The single-point twins
+      # are linear in the one moving force, so their HSM runs by superposition: 10,000 outer
+      # x 2,000 inner (one FE run per inner sample). Sizes chosen for the time of the full run
+      # (README); each bound's standard error is printed in the tables. Raise them with
+      # config/examples/chapter5_hsm_24x2000.yaml (24 x 2,000 two-contact, the twins at the
+      # thesis's 10,000 x 10,000), or use samples.hsm_inner_rule.
       vehicle: {<<: *halfcar, contact: axles}
       bridge: {L: 40.0, E: 3.3e10, I: 0.16, rho: 7800.0, zeta: 0.05, n_modes: 10,
                n_elements: 50}
@@ -912,7 +913,7 @@ studies:
       # the table cases (Tables 5.3-5.10, also drawn in figures), and their two-axle twins
       table5_3: &t53 {label: "COV(E) = 0.05, ICR(m1, m2, m_v) = 0.2, v = 5 m/s",
                       thesis: {table: "5.3", figures: "5.10", parameters: "Tables 5.1, 5.2"},
-                      random: {E: {cov: 0.05}}, samples: {hsm_outer: 8, hsm_inner: 500},
+                      random: {E: {cov: 0.05}},
                       times: [1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0]}
       table5_4: {<<: *t53, label: "COV(E) = 0.05, ICR(m1, m2, m_v) = 0.2, v = 10 m/s",
                  thesis: {table: "5.4", parameters: "Tables 5.1, 5.2"}, speed: 10.0,
@@ -936,7 +937,7 @@ studies:
       table5_3_single_point: &t53s {<<: *t53, vehicle: {contact: single_point},
                              label: "COV(E) = 0.05, ICR(m1, m2, m_v) = 0.2, v = 5 m/s, single-point load",
                              thesis: {table: "5.3 (beside: the thesis's single-point reading)", parameters: "Tables 5.1, 5.2"},
-                             samples: {hsm_outer: 10000, hsm_inner: 10000}}
+                             samples: {hsm_outer: 10000, hsm_inner: 2000}}
       table5_4_single_point: {<<: *t53s, label: "COV(E) = 0.05, ICR(m1, m2, m_v) = 0.2, v = 10 m/s, single-point load",
                        thesis: {table: "5.4 (beside: the thesis's single-point reading)", parameters: "Tables 5.1, 5.2"},
                        speed: 10.0, times: [0.5, 1.0, 1.5, 2.0, 2.5, 3.0, 3.5]}
