@@ -587,6 +587,23 @@ def test_model_derivatives_one_run_equals_separate_calls(batch):
     assert np.array_equal(H, np.stack([H0[:, i, j] for i, j in idx], 1))
 
 
+@pytest.mark.parametrize("solver,response", [("coupled", None), ("decoupled", None),
+                                              ("coupled", {"quantity": "moment",
+                                                           "x": [10.0, 20.0]})])
+def test_response_and_contact_forces_in_one_call(solver, response):
+    """Model.response_and_contact_forces (one coupled run, histories kept) gives exactly
+    Model.response and Model.contact_forces called one by one."""
+    kw = {"solver": solver}
+    if response is not None:
+        kw["response"] = response
+    if solver == "decoupled":  # the analytic sine modes
+        kw["bridge"] = dict(BRIDGE3, n_modes=4)
+    model = fe_half_car_model(**kw)
+    W, F = model.response_and_contact_forces()
+    assert np.array_equal(W, model.response())
+    assert np.array_equal(F, model.contact_forces())
+
+
 @pytest.mark.parametrize("case", ["quarter_car_rough", "half_car_fe", "point_loads"])
 def test_dense_kernel_equals_block_elimination(case):
     """The dense small-batch kernel (assembled matrices, predictor-solve-corrector folded into

@@ -105,12 +105,18 @@ def static_deflection(model) -> np.ndarray:
 def _deterministic(r: Run) -> Output:
     """The response (named after the model's quantity; ``deflection`` at one point as the
     thesis), the axle forces on the deck, and the quasi-static response."""
-    data = {"deflection": r.model.response()[0]}
     coords = None
     if getattr(r.model, "quantity", "deflection") != "contact_force":
-        F = r.model.contact_forces()[0]
+        if hasattr(r.model, "response_and_contact_forces"):
+            W, F = r.model.response_and_contact_forces()
+        else:  # a quantity of interest
+            W, F = r.model.response(), r.model.contact_forces()
+        data = {"deflection": W[0]}
+        F = F[0]
         data["contact_force"] = (("axle", "time"), F)
         coords = {"axle": np.arange(F.shape[0])}
+    else:
+        data = {"deflection": r.model.response()[0]}
     data["static_deflection"] = static_deflection(r.model)
     return Output(data, coords)
 

@@ -253,6 +253,15 @@ class Model:
         """
         return self.engine.contact_forces(*self._params(theta))
 
+    def response_and_contact_forces(self, theta: Mapping | None = None):
+        """``(response(theta), contact_forces(theta))``; the coupled solver gives both from
+        one run (the forces are its state), the decoupled one from the two calls."""
+        p, nb = self._params(theta)
+        both = getattr(self.engine, "response_and_contact_forces", None)
+        if both is not None:
+            return both(p, nb)
+        return self.engine.response(p, nb), self.engine.contact_forces(p, nb)
+
     def static_response(self, theta: Mapping | None = None) -> np.ndarray:
         """The quasi-static response ``(batch, n_out)``: the same quantity at the same points
         under the static axle loads ``P_a`` at the positions ``x_a(t)`` of the dynamic run.
@@ -739,6 +748,12 @@ class CoupledEngine:
 
     def contact_forces(self, p, nb):
         return self.simulate(p, response=None, body_dofs=None).contact_force
+
+    def response_and_contact_forces(self, p, nb):
+        res = self.simulate(p)  # histories kept: the contact forces
+        W = (np.broadcast_to(res.deflection, (nb, self.model.time.size)) if self.model.legacy
+             else self._flat(res.response, nb))
+        return W, res.contact_force
 
     def jacobian(self, names, p, nb):
         res = self.simulate(p, sensitivities=names, histories=False)
