@@ -645,3 +645,63 @@ def test_jacobian_of_a_batch_sharing_one_bridge_equals_each_sample_alone(kw):
     for i in range(4):
         Ji = m.jacobian(names, {n: v[i:i + 1] for n, v in theta.items()})[0]
         assert_allclose(J[i], Ji, rtol=1e-12, atol=1e-14 * np.abs(Ji).max())
+
+
+@pytest.mark.parametrize("kw", [
+    dict(vehicle=dict(_HCAR, contact="axles")),
+    dict(vehicle=_HCAR, response={"quantity": "moment", "x": [13.0, 20.0]}),
+    dict(vehicle=_HCAR, road={"A_r": 2e-6, "n_harmonics": 20}),
+    dict(vehicle=_HCAR, road={"class": "C", "n_harmonics": 10, "random": True}),
+    dict(vehicles=[dict(_QCAR, id="c"), dict(_HCAR, id="h", speed=12.0, entry=0.7,
+                                             direction=-1)]),
+], ids=["axles", "moments", "rough", "random_road", "traffic"])
+def test_repeated_basis_rows_computed_once_equal_every_row_computed(kw, monkeypatch):
+    """Samples repeating another's bridge (the vertices of a box over bridge and mass
+    parameters, the complex-step rows of the mass directions, clipped swarm particles) take
+    their unit responses from the one computed row: the response and the Jacobian equal
+    those computed for every row (the de-duplication switched off)."""
+    from vbi.model import Superposition
+
+    case = dict(bridge=dict(BRIDGE, n_modes=6), speed=10.0, x=17.0, dt=0.01, seed=3)
+    case.update(kw)
+    m = build_model(case)
+    pre = "h." if "vehicles" in case else ""
+    E = m.nominal["E"] * np.array([0.9, 1.1, 0.9, 1.0, 1.1, 0.9])
+    rho = m.nominal["rho"] * np.array([1.0, 1.05, 1.0, 0.95, 1.05, 1.0])
+    theta = {"E": E, "rho": rho, pre + "m1": m.nominal[pre + "m1"] * np.linspace(0.8, 1.2, 6)}
+    if m.random_road:
+        theta["road_seed"] = np.array([4, 4, 4, 5, 4, 4])
+    names = ["E", "rho", pre + "m1"]
+    p, nb = m._params(theta)
+    idx, inv = Superposition._distinct(p, nb, m.superposition.parameters)
+    assert idx.tolist() == [0, 1, 3] and inv.tolist() == [0, 1, 0, 2, 1, 0]
+    W, J = m.response(theta), m.jacobian(names, theta)
+    monkeypatch.setattr(Superposition, "_distinct", staticmethod(lambda p, nb, keys: None))
+    W0, J0 = m.response(theta), m.jacobian(names, theta)
+    assert_allclose(W, W0, rtol=1e-13, atol=1e-15 * np.abs(W0).max())
+    assert_allclose(J, J0, rtol=1e-13, atol=1e-15 * np.abs(J0).max())
+
+
+def test_cached_load_time_functions_are_the_computed_ones():
+    """The forced part's ``sin/cos(Om tau)`` kept between calls (keyed by the exact load
+    frequencies and times) equal a fresh computation; another grid or span is another
+    entry, and the kept arrays are read-only."""
+    beam = ModalBeam(6)
+    args = (BRIDGE["L"], BRIDGE["E"], BRIDGE["I"], BRIDGE["rho"] * np.array([1.0, 1.1]),
+            BRIDGE["zeta"])
+    decoupled._TRIG_CACHE.clear()
+    t1, t2 = np.arange(0, 9.0, 0.01), np.arange(0, 9.0, 0.02)
+    first = decoupled.unit_load_responses(beam, *args, [0.0, 4.0], 5.0, 17.0, t1)
+    n = len(decoupled._TRIG_CACHE)
+    assert n == 2  # one per axle
+    again = decoupled.unit_load_responses(beam, *args, [0.0, 4.0], 5.0, 17.0, t1)
+    np.testing.assert_array_equal(again, first)
+    other = decoupled.unit_load_responses(beam, *args, [0.0, 4.0], 5.0, 17.0, t2)
+    assert len(decoupled._TRIG_CACHE) == n + 2
+    assert_allclose(other, first[..., ::2], rtol=1e-11, atol=1e-12 * np.abs(first).max())
+    om, tau = np.array([0.3, 1.7]), np.linspace(0.0, 2.0, 7)
+    S = decoupled._load_trig(om, tau)
+    np.testing.assert_array_equal(S, np.concatenate([np.sin(om[:, None] * tau),
+                                                     np.cos(om[:, None] * tau)]))
+    assert decoupled._load_trig(om, tau) is S and not S.flags.writeable
+    assert decoupled._load_trig(om * 1.5, tau) is not S

@@ -362,6 +362,12 @@ class Superposition:
         keys = self.parameters
         nbb = nb if _varies(p, keys) or any(
             np.iscomplexobj(p[k]) and np.ndim(p[k]) for k in keys) else 1
+        distinct = self._distinct(p, nb, keys) if nbb > 1 else None
+        if distinct is not None:  # repeated rows (vertices, clipped particles): each once
+            idx, inv = distinct
+            sub = {k: (np.asarray(v)[idx] if np.ndim(v) and np.shape(v)[0] == nb else v)
+                   for k, v in p.items()}
+            return self.basis((sub, idx.size))[inv]
         grouped = self._by_geometry(p, nb, nbb)
         if grouped is not None:
             return grouped
@@ -384,6 +390,40 @@ class Superposition:
                     blocks[2].append(R[:, i, 1])
         cols = blocks[0] + (blocks[1] + blocks[2] if road is not None else [])
         return np.stack(cols, axis=1)
+
+    @staticmethod
+    def _distinct(p, nb, keys):
+        """``(idx, inv)`` when some of the ``nb`` samples repeat the basis parameters of
+        another (bit for bit, imaginary parts included): the rows ``idx`` (increasing) hold
+        each distinct set once and ``idx[inv]`` is every sample's; ``None`` when all differ.
+
+        The unit responses of a sample depend on its own basis parameters alone (every
+        operation of the closed form is row by row), so computing each distinct row once and
+        repeating it gives the same numbers as computing every row: the ``2^m`` vertices of a
+        box over bridge and mass parameters share ``2^m_b`` bases, the complex-step rows of
+        the mass directions share the unperturbed ones, clipped swarm particles share the
+        box's faces."""
+        cols = []
+        for k in keys:
+            v = np.asarray(p[k])
+            if v.ndim == 0 or v.size == 1:
+                continue  # common to the batch
+            v = np.broadcast_to(v, (nb,))
+            if np.iscomplexobj(v):
+                cols += [np.ascontiguousarray(v.real), np.ascontiguousarray(v.imag)]
+            else:
+                cols.append(np.ascontiguousarray(v, dtype=np.float64 if v.dtype.kind == "f"
+                                                 else np.int64))
+        if not cols:
+            return None
+        bits = np.stack([c.view(np.uint64) for c in cols], axis=1)  # exact comparison
+        _, first, inv = np.unique(bits, axis=0, return_index=True, return_inverse=True)
+        if first.size == nb:
+            return None
+        order = np.argsort(first)  # the distinct rows in their original order
+        rank = np.empty_like(order)
+        rank[order] = np.arange(order.size)
+        return first[order], rank[np.ravel(inv)]
 
     def _by_geometry(self, p, nb, nbb):
         """Samples whose axle positions differ (random axle spacings): the unit responses of

@@ -31,6 +31,9 @@ right to left is the mirror image, the weights times ``(-1)^(j + 1)``).
 
 from __future__ import annotations
 
+import threading
+from collections import OrderedDict
+
 import numpy as np
 
 from vbi.bridge import ModalBeam
@@ -79,6 +82,38 @@ def _undamped_on_span(F, w, Om, tau):
     q = F * (-tau * np.cos(0.5 * s * tau) * sc / s + np.sin(w * tau) / (w * s))
     qd = F * Om * tau * np.sin(0.5 * s * tau) * sc / s
     return q, qd
+
+
+_TRIG_CACHE: OrderedDict = OrderedDict()
+_TRIG_CACHE_BYTES = 64 * 2**20  # at most this much kept (least recently used dropped first)
+_TRIG_LOCK = threading.Lock()
+
+
+def _load_trig(om, tau):
+    """``[sin(om tau); cos(om tau)]``, ``(2 nm, n)``, for real load frequencies ``om (nm,)``
+    and on-span times ``tau (n,)``: the forced part's time functions, which depend on the span,
+    the speed and the times alone (not on the batch's other parameters). An optimiser or a
+    sampler evaluates the same ones call after call, so the last few are kept, keyed by the
+    exact bytes of ``om`` and ``tau`` (a hit returns the very numbers a recomputation would);
+    the array is read-only."""
+    om = np.ascontiguousarray(om, dtype=float)
+    tau = np.ascontiguousarray(tau, dtype=float)
+    key = (om.tobytes(), tau.tobytes())
+    with _TRIG_LOCK:
+        hit = _TRIG_CACHE.get(key)
+        if hit is not None:
+            _TRIG_CACHE.move_to_end(key)
+            return hit
+    arg = om[:, None] * tau
+    val = np.concatenate([np.sin(arg), np.cos(arg)], axis=0)
+    val.setflags(write=False)
+    if val.nbytes <= _TRIG_CACHE_BYTES // 4:
+        with _TRIG_LOCK:
+            _TRIG_CACHE[key] = val
+            total = sum(v.nbytes for v in _TRIG_CACHE.values())
+            while total > _TRIG_CACHE_BYTES:
+                total -= _TRIG_CACHE.popitem(last=False)[1].nbytes
+    return val
 
 
 def _powers(base, first, n):
@@ -238,12 +273,13 @@ def unit_load_responses(beam: ModalBeam, L, E, I, rho, zeta, offsets, v: float, 
         # forced (particular) part on the span: sum_j phi_j (A_j sin + B_j cos)(Om_j tau)
         tau = t[k_in:k_out] - ta
         if undamped and split:  # q = a sin(Om tau) + b sin(w tau): two matrix products
-            arg = Om[0][:, None] * tau  # (nm, n_on): the load frequencies are the batch's
+            # (nm, n_on) each: the load frequencies are the batch's
+            sin_arg, cos_arg = np.split(_load_trig(Om[0], tau), 2)
             c_sin = sum(wt * (a_u, 0.0, -a_u * Om**2)[o] for o, wt in weights.items())
             c_cos = sum(wt * a_u * Om for o, wt in weights.items() if o == 1)
-            forced = c_sin @ np.sin(arg)
+            forced = c_sin @ sin_arg
             if np.ndim(c_cos):
-                forced += c_cos @ np.cos(arg)
+                forced += c_cos @ cos_arg
             # Re(H e^{i w tau}) per order: b sin, b w cos, -b w^2 sin
             H = sum(wt * (-1j * b_u, b_u * w, 1j * b_u * w**2)[o] for o, wt in weights.items())
             if tau.size:
@@ -260,9 +296,8 @@ def unit_load_responses(beam: ModalBeam, L, E, I, rho, zeta, offsets, v: float, 
                 out[:, a, k_out:] += _modal_sum(Dw, lam, t[k_out:] - ta - Tr, step)
             continue
         if not cplx and np.all(Om == Om[:1]):  # one set of load frequencies for the batch
-            arg = Om[0][:, None] * tau  # (nm, n_on)
             coef = np.concatenate([Ac, Bc], axis=1)  # (nb, 2 nm)
-            forced = coef @ np.concatenate([np.sin(arg), np.cos(arg)], axis=0)
+            forced = coef @ _load_trig(Om[0], tau)
         else:
             arg = Om[..., None] * tau  # (nb, nm, n_on)
             forced = np.einsum("bj,bjt->bt", Ac, np.sin(arg)) + np.einsum(
