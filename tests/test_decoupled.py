@@ -705,3 +705,34 @@ def test_cached_load_time_functions_are_the_computed_ones():
                                                      np.cos(om[:, None] * tau)]))
     assert decoupled._load_trig(om, tau) is S and not S.flags.writeable
     assert decoupled._load_trig(om * 1.5, tau) is not S
+
+
+def test_reused_bases_are_served_exactly_and_only_within_the_context(monkeypatch):
+    """Within ``Model.reuse_bases()`` a bridge computed once is served again (no second
+    closed-form evaluation), as the very numbers computing it would give, for a batch of
+    mixed bridges and for a batch sharing one (which is computed alone, as outside); the
+    kept rows are dropped at the end of the context."""
+    m = build_model(dict(bridge=dict(BRIDGE, n_modes=6), speed=10.0, x=17.0, dt=0.01, seed=3,
+                         vehicle=dict(_HCAR, contact="axles")))
+    E0, r0 = m.nominal["E"], m.nominal["rho"]
+    batches = [{"E": E0 * np.array([0.9, 1.1, 0.9]), "rho": r0 * np.array([1.0, 1.0, 1.05])},
+               {"E": E0 * np.array([1.1, 0.9, 1.2]), "rho": r0 * np.array([1.0, 1.05, 1.0]),
+                "m1": m.nominal["m1"] * np.array([0.8, 1.0, 1.2])},
+               {"m1": m.nominal["m1"] * np.array([0.8, 1.2])},
+               {"m2": m.nominal["m2"] * np.array([0.9, 1.1])}]
+    expected = [m.response(th) for th in batches]
+    rows = []
+    real = decoupled.unit_load_responses
+    monkeypatch.setattr(decoupled, "unit_load_responses",
+                        lambda *a, **k: rows.append(np.size(a[4])) or real(*a, **k))
+    with m.reuse_bases():
+        got = [m.response(th) for th in batches]
+        with m.reuse_bases():  # nested: the outer context keeps them
+            again = m.response(batches[0])
+    for g, e in zip(got + [again], expected + expected[:1], strict=True):
+        np.testing.assert_array_equal(g, e)
+    # 3 distinct bridges (padded to a batch of 8), then 1 new one, then the nominal alone
+    assert len(rows) == 3 and rows[0] == rows[1] == 8 and rows[2] == 1
+    assert m.superposition._kept is None
+    m.response(batches[0])
+    assert len(rows) == 4  # outside the context: computed again

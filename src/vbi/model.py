@@ -34,7 +34,9 @@ model can do beyond ``response``/``jacobian``/``hessian`` is an attribute, e.g.
 
 from __future__ import annotations
 
+import contextlib
 import copy
+from collections import OrderedDict
 from collections.abc import Mapping, Sequence
 
 import numpy as np
@@ -245,6 +247,14 @@ class Model:
         m.superposition = m.engine.superposition
         return m
 
+    def reuse_bases(self):
+        """A context in which the decoupled unit responses computed are kept and served
+        again for the same basis parameters (:meth:`Superposition.reuse`): for an optimiser
+        or a sampler evaluating this model many times; nothing (a null context) for an engine
+        without superposition or a non-decoupled one."""
+        sp = self.superposition
+        return sp.reuse() if isinstance(sp, Superposition) else contextlib.nullcontext()
+
     def contact_forces(self, theta: Mapping | None = None) -> np.ndarray:
         """Force each axle exerts on the deck (N, downward), ``(batch, n_axles, nt)``.
 
@@ -334,6 +344,7 @@ class Superposition:
 
     def __init__(self, model: Model):
         self.model = model
+        self._kept = None  #: basis rows by their exact parameters, within :meth:`reuse`
 
     @property
     def parameters(self) -> tuple[str, ...]:
@@ -357,17 +368,78 @@ class Superposition:
         return np.stack([np.atleast_1d(c) for c in cols], axis=-1)
 
     def basis(self, theta: Mapping | None = None) -> np.ndarray:
-        m = self.model
-        p, nb = m._params(theta)
+        p, nb = self.model._params(theta)
+        if self._kept is not None and not np.any(np.asarray(p["zeta"]) == 0):
+            return self._basis_kept(p, nb)  # (undamped: the batch chooses its closed form)
+        return self._compute(p, nb)
+
+    @contextlib.contextmanager
+    def reuse(self, max_bytes: int = 64 * 2**20):
+        """Within this context every basis row computed is kept (up to ``max_bytes``, the
+        least recently used dropped first) and served again to a later call with the same
+        basis parameters, bit for bit (imaginary parts and the real/complex arithmetic
+        included): an optimiser whose particles return to the same bridge (the corners and
+        faces of the box, the nominal bridge of mass-only intervals) evaluates it once. The
+        model must not change meanwhile (the methods that open it only evaluate it)."""
+        if self._kept is not None:  # nested: the outer context keeps them
+            yield self
+            return
+        self._kept, self._kept_max, self._kept_bytes = OrderedDict(), int(max_bytes), 0
+        try:
+            yield self
+        finally:
+            self._kept = None
+
+    def _basis_kept(self, p, nb):
         keys = self.parameters
         nbb = nb if _varies(p, keys) or any(
             np.iscomplexobj(p[k]) and np.ndim(p[k]) for k in keys) else 1
-        distinct = self._distinct(p, nb, keys) if nbb > 1 else None
+        # the arithmetic a row gets: real or complex, and alone (a batch sharing one bridge:
+        # BLAS takes its matrix-vector kernels) or in a batch (matrix-matrix): the same
+        # row is kept apart for each, so that it is served exactly as it would be computed
+        tag = (b"c" if any(np.iscomplexobj(p[k]) for k in keys) else b"r") + (
+            b"1" if nbb == 1 else b"b")
+        bits = _row_bits(p, nb, keys)
+        _, first, inv = np.unique(bits, axis=0, return_index=True, return_inverse=True)
+        names = [tag + bits[i].tobytes() for i in first]
+        kept = self._kept
+        todo = np.sort(np.array([i for i, k in zip(first, names, strict=True)
+                                 if k not in kept], dtype=int))
+        if nbb == 1:
+            todo = todo[:1]
+        if todo.size:
+            pad = todo if nbb == 1 or todo.size >= _MIN_BATCH else np.concatenate(
+                [todo, np.full(_MIN_BATCH - todo.size, todo[-1])])  # a batch, as in it
+            sub = {k: (np.asarray(v)[pad] if np.ndim(v) and np.shape(v)[0] == nb else v)
+                   for k, v in p.items()}
+            B = self._compute(sub, pad.size, distinct=False, batch=nbb > 1)
+            B = np.broadcast_to(B, (pad.size,) + B.shape[1:])
+            for r, i in enumerate(todo):
+                row = np.array(B[r])
+                row.setflags(write=False)
+                kept[tag + bits[i].tobytes()] = row
+                self._kept_bytes += row.nbytes
+        rows = []
+        for k in names:
+            kept.move_to_end(k)
+            rows.append(kept[k])
+        while self._kept_bytes > self._kept_max and len(kept) > len(names):
+            self._kept_bytes -= kept.popitem(last=False)[1].nbytes
+        if nbb == 1:
+            return rows[0][None]
+        return np.stack(rows)[np.ravel(inv)]
+
+    def _compute(self, p, nb, distinct: bool = True, batch: bool = False) -> np.ndarray:
+        m = self.model
+        keys = self.parameters
+        nbb = nb if batch or _varies(p, keys) or any(
+            np.iscomplexobj(p[k]) and np.ndim(p[k]) for k in keys) else 1
+        distinct = self._distinct(p, nb, keys) if nbb > 1 and distinct else None
         if distinct is not None:  # repeated rows (vertices, clipped particles): each once
             idx, inv = distinct
             sub = {k: (np.asarray(v)[idx] if np.ndim(v) and np.shape(v)[0] == nb else v)
                    for k, v in p.items()}
-            return self.basis((sub, idx.size))[inv]
+            return self._compute(sub, idx.size)[inv]
         grouped = self._by_geometry(p, nb, nbb)
         if grouped is not None:
             return grouped
@@ -403,20 +475,10 @@ class Superposition:
         box over bridge and mass parameters share ``2^m_b`` bases, the complex-step rows of
         the mass directions share the unperturbed ones, clipped swarm particles share the
         box's faces."""
-        cols = []
-        for k in keys:
-            v = np.asarray(p[k])
-            if v.ndim == 0 or v.size == 1:
-                continue  # common to the batch
-            v = np.broadcast_to(v, (nb,))
-            if np.iscomplexobj(v):
-                cols += [np.ascontiguousarray(v.real), np.ascontiguousarray(v.imag)]
-            else:
-                cols.append(np.ascontiguousarray(v, dtype=np.float64 if v.dtype.kind == "f"
-                                                 else np.int64))
-        if not cols:
+        varying = [k for k in keys if np.size(p[k]) > 1]
+        if not varying:
             return None
-        bits = np.stack([c.view(np.uint64) for c in cols], axis=1)  # exact comparison
+        bits = _row_bits(p, nb, varying)
         _, first, inv = np.unique(bits, axis=0, return_index=True, return_inverse=True)
         if first.size == nb:
             return None
@@ -440,7 +502,7 @@ class Superposition:
             idx = np.nonzero(inv.ravel() == g)[0]
             sub = {k: (np.asarray(v)[idx] if np.ndim(v) and np.shape(v)[0] == nb else v)
                    for k, v in p.items()}
-            Bg = self.basis((sub, idx.size))
+            Bg = self._compute(sub, idx.size)
             if out is None:
                 out = np.zeros((nb,) + Bg.shape[1:], dtype=Bg.dtype)
             out[idx] = Bg
@@ -535,6 +597,26 @@ def _road_at(road, x):
 
 def _dtype(args):
     return np.result_type(*[np.asarray(a) for a in args], float)
+
+
+#: rows computed for :meth:`Superposition.reuse` are computed at least this many at once
+_MIN_BATCH = 8
+
+
+def _row_bits(p, nb, keys) -> np.ndarray:
+    """The parameters ``keys`` of each of ``nb`` samples as the bits of their values,
+    ``(nb, n_cols)`` uint64 (a complex value: its real and imaginary parts), for exact
+    comparison of samples."""
+    cols = []
+    for k in keys:
+        v = np.broadcast_to(np.asarray(p[k]).reshape(-1) if np.ndim(p[k]) else p[k], (nb,))
+        if np.iscomplexobj(v):
+            cols += [np.ascontiguousarray(v.real, dtype=np.float64),
+                     np.ascontiguousarray(v.imag, dtype=np.float64)]
+        else:
+            cols.append(np.ascontiguousarray(v, dtype=np.float64 if v.dtype.kind == "f"
+                                             else np.int64))
+    return np.stack([c.view(np.uint64) for c in cols], axis=1)
 
 
 def _varies(p, keys) -> bool:

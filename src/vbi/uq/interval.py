@@ -17,6 +17,7 @@ midpoint, which the upper/lower ratios of Tables 4.2/5.3 confirm; ERRATA.md).
 
 from __future__ import annotations
 
+import contextlib
 import itertools
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
@@ -92,6 +93,13 @@ def mcsm_interval(model, dy: Mapping[str, float], n: int = 10_000, seed: int = 0
     return IntervalResult(lo, hi, None, {"n": n})
 
 
+def _reuse(model):
+    """The model's basis-reuse context (:meth:`vbi.model.Model.reuse_bases`: the same
+    numbers, each distinct bridge computed once), or a null context."""
+    ctx = getattr(model, "reuse_bases", None)
+    return ctx() if ctx is not None else contextlib.nullcontext()
+
+
 def _objective(model, names, lo, span, reduce):
     def f(X):  # X (n_swarms, n_particles, d) in physical units
         ns, npart, d = X.shape
@@ -116,15 +124,17 @@ def lhnpso_bounds(model, dy: Mapping[str, float], *, times: Sequence[float] | No
     kw = dict(n_particles=n_particles, n_iter=n_iter, seed=seed, variant=variant)
     if peak:
         f = _objective(model, names, lo, hi - lo, lambda W: W.max(-1))
-        rmin = minimize(f, lo, hi, **kw)
-        rmax = maximize(f, lo, hi, **kw)
+        with _reuse(model):  # particles back on a bridge seen before: its basis once
+            rmin = minimize(f, lo, hi, **kw)
+            rmax = maximize(f, lo, hi, **kw)
     else:
         sub, pos = at_times(model, times)  # the response at these times alone if it can
         ns = pos.size
         f = _objective(sub, names, lo, hi - lo,
                        lambda W: W[np.arange(ns), :, pos] if W.shape[0] == ns else W[..., pos])
-        rmin = minimize(f, lo, hi, n_swarms=ns, **kw)
-        rmax = maximize(f, lo, hi, n_swarms=ns, **kw)
+        with _reuse(sub):
+            rmin = minimize(f, lo, hi, n_swarms=ns, **kw)
+            rmax = maximize(f, lo, hi, n_swarms=ns, **kw)
     info = {"history_lower": rmin.history, "history_upper": rmax.history,
             "argmin": rmin.x, "argmax": rmax.x, "names": names,
             "n_evaluations": rmin.n_evaluations + rmax.n_evaluations}
