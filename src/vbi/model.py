@@ -414,8 +414,10 @@ class Superposition:
                    for k, v in p.items()}
             B = self._compute(sub, pad.size, distinct=False, batch=nbb > 1)
             B = np.broadcast_to(B, (pad.size,) + B.shape[1:])
+            if pad.size > todo.size:  # keep the rows wanted, not the padding
+                B = np.array(B[:todo.size])
             for r, i in enumerate(todo):
-                row = np.array(B[r])
+                row = B[r]
                 row.setflags(write=False)
                 kept[tag + bits[i].tobytes()] = row
                 self._kept_bytes += row.nbytes
@@ -427,7 +429,10 @@ class Superposition:
             self._kept_bytes -= kept.popitem(last=False)[1].nbytes
         if nbb == 1:
             return rows[0][None]
-        return np.stack(rows)[np.ravel(inv)]
+        out = np.empty((nb,) + rows[0].shape, dtype=rows[0].dtype)
+        for i, j in enumerate(np.ravel(inv)):
+            out[i] = rows[j]
+        return out
 
     def _compute(self, p, nb, distinct: bool = True, batch: bool = False) -> np.ndarray:
         m = self.model
