@@ -393,6 +393,66 @@ def test_foh_converges_at_second_order_for_a_sine_force():
     assert_allclose(order, 2.0, atol=0.1)
 
 
+def _foh_step_by_step(w, zeta, g, dt, rates=False):
+    """The first-order-hold recursion as first written, one step at a time over the whole
+    history: the reference the blocked recursion must reproduce bit for bit."""
+    zw = zeta * w
+    wd = w * np.sqrt(1.0 - zeta**2)
+    e, c, s = np.exp(-zw * dt), np.cos(wd * dt), np.sin(wd * dt)
+    p11, p12 = e * (c + zw * s / wd), e * s / wd
+    p21, p22 = -e * w**2 * s / wd, e * (c - zw * s / wd)
+    iw2 = 1.0 / w**2
+    c2 = 2.0 * zeta * iw2 / w
+    nt = g.shape[-1]
+    dtype = np.result_type(w, g, zeta)
+    gt = np.ascontiguousarray(np.moveaxis(g, -1, 0))
+    out = np.zeros((nt,) + w.shape, dtype=dtype)
+    outd = np.zeros((nt,) + w.shape, dtype=dtype)
+    q = np.zeros(w.shape, dtype=dtype)
+    qd = np.zeros(w.shape, dtype=dtype)
+    for k in range(nt - 1):
+        a = gt[k]
+        b = (gt[k + 1] - a) / dt
+        q0 = a * iw2 - c2 * b
+        v0 = b * iw2
+        dq, dv = q - q0, qd - v0
+        q = p11 * dq + p12 * dv + q0 + b * dt * iw2
+        qd = p21 * dq + p22 * dv + v0
+        out[k + 1] = q
+        outd[k + 1] = qd
+    out, outd = np.moveaxis(out, 0, -1), np.moveaxis(outd, 0, -1)
+    return (out, outd) if rates else out
+
+
+@pytest.mark.parametrize("nt", [1, 2, 64, 65, 130, 201])
+@pytest.mark.parametrize("kind", ["real", "complex", "batch_load"])
+def test_blocked_foh_is_the_step_by_step_recursion_bit_for_bit(nt, kind):
+    """Blocks of 64 time points, a load common to the batch ((nm, nt)) or one per sample,
+    complex-step (complex) parameters, both rates: the same numbers as one step at a time."""
+    rng = np.random.default_rng(nt)
+    nb, nm, dt = 3, 4, 2e-3
+    w = rng.uniform(5.0, 400.0, (nb, nm))
+    zeta = np.full((nb, 1), 0.05)
+    if kind == "complex":
+        w = w + 1j * 1e-30 * w * rng.normal(size=w.shape)
+    g = rng.normal(size=(nb, nm, nt) if kind == "batch_load" else (nm, nt))
+    q, qd = decoupled.foh_modal_response(w, zeta, g, dt, rates=True)
+    rq, rqd = _foh_step_by_step(w, zeta, g, dt, rates=True)
+    assert q.dtype == rq.dtype and q.shape == rq.shape == (nb, nm, nt)
+    assert np.array_equal(q, rq) and np.array_equal(qd, rqd)
+    assert np.array_equal(decoupled.foh_modal_response(w, zeta, g, dt), rq)
+    if nt > 2:
+        assert np.abs(rq).max() > 0
+    # a stack of two loads as one recursion, time axis inside the state (the rough road's
+    # k_t and c_t loads): each load's response unchanged
+    g2 = np.stack([g, 3.0 * g[..., ::-1]])
+    G = g2 if kind == "batch_load" else g2[:, None]
+    Q = np.concatenate([B for _, _, B, _ in decoupled._foh_blocks(w, zeta, G, dt, axis=1)],
+                       axis=1)  # (2, nt, nb, nm)
+    for c in range(2):
+        assert np.array_equal(np.moveaxis(Q[c], 0, -1), _foh_step_by_step(w, zeta, g2[c], dt))
+
+
 AMP, KAPPA, PHASE = 3e-3, 2 * np.pi / 3.1, 0.8  # one harmonic: r(x) = a cos(kappa x - phi)
 
 

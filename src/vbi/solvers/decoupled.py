@@ -288,6 +288,9 @@ def unit_load_responses(beam: ModalBeam, L, E, I, rho, zeta, offsets, v: float, 
     return out
 
 
+_FOH_BLOCK = 64  # time points per block of the first-order-hold recursion (in cache)
+
+
 def foh_modal_response(w, zeta, g, dt, rates: bool = False):
     """Exact response of ``q'' + 2 zeta w q' + w^2 q = g(t)`` from rest when ``g`` is linear
     between the grid points ``k dt`` (first-order hold).
@@ -298,7 +301,34 @@ def foh_modal_response(w, zeta, g, dt, rates: bool = False):
     Over a step, ``q = q_p + q_h`` with the particular solution of the linear force
     ``a + b tau``, ``q_p = (a + b tau) / w^2 - 2 zeta b / w^3``, and the free vibration
     ``q_h`` propagated by the exact transition matrix ``Phi(dt)``. Real arithmetic only, so a
-    complex-step perturbation of the parameters passes through exactly.
+    complex-step perturbation of the parameters passes through exactly. The recursion runs
+    block by block (:func:`_foh_blocks`).
+    """
+    shape = np.broadcast_shapes(np.shape(w), np.shape(g)[:-1])
+    nt = np.shape(g)[-1]
+    out = outd = None
+    for j0, j1, Q, QD in _foh_blocks(w, zeta, g, dt, rates):
+        if out is None:
+            out = np.empty((nt,) + shape, dtype=Q.dtype)
+            outd = np.empty((nt,) + shape, dtype=Q.dtype) if rates else None
+        out[j0:j1] = Q
+        if rates:
+            outd[j0:j1] = QD
+    out = np.moveaxis(out, 0, -1)
+    return (out, np.moveaxis(outd, 0, -1)) if rates else out
+
+
+def _foh_blocks(w, zeta, g, dt, rates=False, axis=0, block=_FOH_BLOCK):
+    """The first-order-hold recursion of :func:`foh_modal_response`, ``block`` time points
+    at a time: yields ``(j0, j1, Q, QD)`` with ``Q`` the ``q`` at the time indices
+    ``j0..j1-1`` (``QD`` its rate, ``None`` unless ``rates``), the block's time axis at
+    position ``axis`` of the state shape (the broadcast of ``w`` and ``g``'s leading axes:
+    a stack of loads, e.g. ``(2, 1, nm, nt)``, runs as one recursion).
+
+    Time-major, every step on contiguous state arrays, written in place; the terms that do
+    not depend on the state (the step's particular solution) are evaluated for the whole
+    block at once, by the same elementwise operations in the same order as a step-by-step
+    loop, so the values are bit for bit those of that loop. Memory is O(block), not O(nt).
     """
     zw = zeta * w
     wd = w * np.sqrt(1.0 - zeta**2)
@@ -309,28 +339,55 @@ def foh_modal_response(w, zeta, g, dt, rates: bool = False):
     p22 = e * (c - zw * s / wd)
     iw2 = 1.0 / w**2
     c2 = 2.0 * zeta * iw2 / w
+    g = np.asarray(g)
     nt = g.shape[-1]
+    shape = np.broadcast_shapes(np.shape(w), g.shape[:-1])
     dtype = np.result_type(w, g, zeta)
-    # time-major: every step reads and writes contiguous (nb, nm) slices; a load common to
-    # the batch, g of shape (nm, nt), stays (nm,) per step and broadcasts
-    gt = np.ascontiguousarray(np.moveaxis(g, -1, 0))
-    out = np.zeros((nt,) + w.shape, dtype=dtype)
-    outd = np.zeros((nt,) + w.shape, dtype=dtype) if rates else None
-    q = np.zeros(w.shape, dtype=dtype)
-    qd = np.zeros(w.shape, dtype=dtype)
-    for k in range(nt - 1):
-        a = gt[k]
-        b = (gt[k + 1] - a) / dt
+    # (nt,) + the load's axes padded to the state's rank: a step's slice broadcasts
+    gt = np.moveaxis(g.reshape((1,) * (len(shape) + 1 - g.ndim) + g.shape), -1, 0)
+    # the transition matrix at the state's full shape: same-shape operands per step (the
+    # values are those of the broadcast)
+    p11, p12, p21, p22 = (np.broadcast_to(m, shape).astype(dtype) for m in (p11, p12, p21, p22))
+    q = np.zeros(shape, dtype=dtype)
+    qd = np.zeros(shape, dtype=dtype)
+    dq, dv, t1, t2 = (np.empty(shape, dtype=dtype) for _ in range(4))
+    lead = (slice(None),) * axis
+    for j0 in range(0, nt, block):
+        j1 = min(j0 + block, nt)
+        n = j1 - j0
+        Q = np.empty(shape[:axis] + (n,) + shape[axis:], dtype=dtype)
+        QD = np.empty_like(Q) if rates else None
+        i0 = 0
+        if j0 == 0:  # at rest at t = 0
+            Q[lead + (0,)] = 0.0
+            if rates:
+                QD[lead + (0,)] = 0.0
+            i0 = 1
+        # step k -> k + 1 for the block's points j = k + 1 (k = j0 - 1 + i)
+        k0, k1 = j0 - 1 + i0, j1 - 1
+        a = gt[k0:k1]
+        b = (gt[k0 + 1:k1 + 1] - a) / dt
         q0 = a * iw2 - c2 * b
         v0 = b * iw2
-        dq, dv = q - q0, qd - v0
-        q = p11 * dq + p12 * dv + q0 + b * dt * iw2
-        qd = p21 * dq + p22 * dv + v0
-        out[k + 1] = q
-        if rates:
-            outd[k + 1] = qd
-    out = np.moveaxis(out, 0, -1)
-    return (out, np.moveaxis(outd, 0, -1)) if rates else out
+        bdi = b * dt * iw2
+        for i in range(k1 - k0):
+            qv = Q[lead + (i0 + i,)]
+            np.subtract(q, q0[i], out=dq)
+            np.subtract(qd, v0[i], out=dv)
+            np.multiply(p11, dq, out=t1)
+            np.multiply(p12, dv, out=t2)
+            np.add(t1, t2, out=t1)
+            np.add(t1, q0[i], out=t1)
+            np.add(t1, bdi[i], out=qv)
+            np.multiply(p21, dq, out=t1)
+            np.multiply(p22, dv, out=t2)
+            np.add(t1, t2, out=t1)
+            np.add(t1, v0[i], out=qd)
+            q = qv
+            if rates:
+                QD[lead + (i0 + i,)] = qd
+        q = q.copy()  # the next block must not read the yielded array
+        yield j0, j1, Q, QD
 
 
 def rough_unit_responses(beam: ModalBeam, L, E, I, rho, zeta, offsets, v: float, x: float,
@@ -376,25 +433,30 @@ def rough_unit_responses(beam: ModalBeam, L, E, I, rho, zeta, offsets, v: float,
         # complex L of a complex-step perturbation)
         Ls = Lr if common_span else L[:, None, None]
         shp = np.where(on, np.sin(jj[:, None] * np.pi * xc / Ls), 0.0)
-        for c, force in enumerate((r, rd)):
-            force = force[:, None, :] if force.ndim == 2 else force  # a batch of roads
-            # the unit modal load (nm, nt) when the batch shares it, q = F q_unit, else g
-            shared = common_span and force.ndim == 1
-            g = shp * force if shared else F * (shp * force)
-            if not rates:
-                q = foh_modal_response(w, zeta[:, None], g, dt)
+        # both forces (per unit k_t, per unit c_t) as one recursion: loads (2, ., nm, nt)
+        forces = [force[:, None, :] if force.ndim == 2 else force for force in (r, rd)]
+        # the unit modal load (nm, nt) when the batch shares it, q = F q_unit, else g
+        shared = common_span and forces[0].ndim == 1
+        G = np.stack([shp * force if shared else F * (shp * force) for force in forces])
+        if shared:
+            G = G[:, None]  # (2, 1, nm, nt): broadcasts over the batch
+        zw2 = 2.0 * (zeta[:, None] * w)[..., None] if rates else None
+        for j0, j1, Q, QD in _foh_blocks(w, zeta[:, None], G, dt, rates=rates, axis=1):
+            for c in range(2):  # Q[c]: (n, nb, nm), time-major like the whole-history loop
+                q = np.moveaxis(Q[c], 0, -1)
+                if not rates:
+                    if shared:
+                        q = q * F
+                    out[:, a, c, j0:j1] = sum(np.einsum("bj,bjt->bt", wt, q)
+                                              for wt in weights.values())
+                    continue
+                qd = np.moveaxis(QD[c], 0, -1)
+                g = G[c, ..., j0:j1]
                 if shared:
-                    q = q * F
-                out[:, a, c, :] = sum(np.einsum("bj,bjt->bt", wt, q)
-                                      for wt in weights.values())
-                continue
-            q, qd = foh_modal_response(w, zeta[:, None], g, dt, rates=True)
-            if shared:
-                q, qd, g = q * F, qd * F, F * g
-            for o, wt in weights.items():
-                qo = (q, qd, g - 2.0 * (zeta[:, None] * w)[..., None] * qd
-                      - (w**2)[..., None] * q)[o]
-                out[:, a, c, :] += np.einsum("bj,bjt->bt", wt, qo)
+                    q, qd, g = q * F, qd * F, F * g
+                for o, wt in weights.items():
+                    qo = (q, qd, g - zw2 * qd - (w**2)[..., None] * q)[o]
+                    out[:, a, c, j0:j1] += np.einsum("bj,bjt->bt", wt, qo)
     return out
 
 
