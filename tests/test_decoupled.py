@@ -607,6 +607,46 @@ def _fd2(m, a, b, h=1e-4):
         4 * ha * hb)
 
 
+@pytest.mark.parametrize("setting", ["nominal", "batch", "random_road", "vehicle_only"])
+def test_hessian_stacks_its_shifted_jacobians(setting, monkeypatch):
+    """On a rough road the 2 k shifted jacobians of the Hessian are one stacked complex-step
+    call (taken where it applies: one call), with the values of one call each: every row the
+    same operations, up to an ulp of numpy's vectorised exp/sin by array position, which the
+    central difference (step 1e-4) turns into ~1e-12 of an entry."""
+    import vbi.model as vm
+
+    road = thesis_profile(BRIDGE["L"], A_r=2e-6, n_harmonics=30, seed=3)
+    names, theta = ("E", "rho", "zeta", "m_s", "k_t"), None
+    m = _model(road=road, dt=0.05)
+    if setting == "batch":
+        theta = {"E": BRIDGE["E"] * np.array([0.97, 1.05]), "k_t": QC["k_t"] * np.array([1.0, 0.9])}
+    elif setting == "random_road":
+        m = _model(road=road, dt=0.05, random_road=True, road_seed_nominal=3)
+        theta = {"road_seed": np.array([3, 11])}
+    elif setting == "vehicle_only":  # no basis parameter shifted: the loop (common basis)
+        names = ("m_s", "k_t", "c_t")
+    calls = []
+    jac = vm.DecoupledEngine.jacobian
+
+    def counted(self, *a, **kw):
+        calls.append(1)
+        return jac(self, *a, **kw)
+
+    monkeypatch.setattr(vm.DecoupledEngine, "jacobian", counted)
+    H = m.hessian(names, theta)
+    assert len(calls) == (2 * len(names) if setting == "vehicle_only" else 1)
+    monkeypatch.setattr(vm, "_HESSIAN_SIZE", 0)  # one call per shifted parameter set
+    calls.clear()
+    H_loop = m.hessian(names, theta)
+    assert len(calls) == 2 * len(names)
+    assert H.shape == H_loop.shape and np.abs(H).max() > 0
+    for i in range(len(names)):
+        for j in range(len(names)):
+            scale = np.abs(H_loop[:, i, j]).max()
+            assert_allclose(H[:, i, j], H_loop[:, i, j], rtol=0, atol=1e-9 * scale,
+                            err_msg=f"{names[i]},{names[j]}")
+
+
 def test_hessian_equals_finite_differences():
     road = thesis_profile(BRIDGE["L"], A_r=2e-6, n_harmonics=60, seed=3)
     m = _model(road=road)

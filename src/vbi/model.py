@@ -57,6 +57,7 @@ from vbi.vehicles import Vehicle, vehicle_from_spec
 BRIDGE_KEYS = ("L", "E", "I", "rho", "zeta")
 _CS_STEP = 1e-30  # relative complex step
 _FD_STEP = 1e-4  # relative step of the central difference of exact gradients (Hessian)
+_HESSIAN_SIZE = 2_000_000  # complex-step rows (samples x shifts x directions) x outputs, stacked
 ROAD_SEED = "road_seed"
 
 
@@ -593,17 +594,45 @@ class DecoupledEngine:
     def hessian(self, names, p, nb):
         k = len(names)
         out = np.zeros((nb, k, k, self.model.points.size * self.model.time.size))
-        for j, n in enumerate(names):
+        shifted = []  # (name, h, p + h e_name, p - h e_name)
+        for n in names:
             base = np.broadcast_to(np.asarray(p[n], float), (nb,))
             h = _FD_STEP * np.maximum(np.abs(base), 1e-300)
             tp = dict(p)
             tm = dict(p)
             tp[n] = base + h
             tm[n] = base - h
-            Jp = self.jacobian(names, *self.model._params((tp, nb)))
-            Jm = self.jacobian(names, *self.model._params((tm, nb)))
-            out[:, :, j] = (Jp - Jm) / (2 * h[:, None, None])
+            shifted.append((n, h, tp, tm))
+        for j, J in enumerate(self._shifted_jacobians(names, p, nb, shifted)):
+            Jp, Jm = J
+            out[:, :, j] = (Jp - Jm) / (2 * shifted[j][1][:, None, None])
         return 0.5 * (out + out.transpose(0, 2, 1, 3))
+
+    def _shifted_jacobians(self, names, p, nb, shifted):
+        """``(J(p + h e_n), J(p - h e_n))`` for every shifted parameter set of
+        :meth:`hessian`. On a rough road, when each of those ``2 k`` jacobians takes the
+        per-sample complex-step path (a shifted basis parameter, or a basis or road that varies
+        over the batch), they are one call on the ``2 k nb`` stacked samples, so the road's
+        time-stepping is paid once instead of ``2 k`` times. Every row is computed by the same
+        operations as alone; a few values of the constant-load unit response can still differ
+        in the last bit with the batch's length (~1e-17 of the gradient, measured), which the
+        central difference turns into ~1e-12 of a Hessian entry."""
+        sp = self.superposition
+        k = len(names)
+        per_sample = (p.get(ROAD_SEED) is not None or _varies(p, sp.parameters)
+                      or (nb == 1 and any(n in sp.parameters for n in names)))
+        per_sample = per_sample and self.model.road is not None
+        rows = 2 * k * nb
+        out_size = self.model.points.size * self.model.time.size
+        if not per_sample or rows * k * out_size > _HESSIAN_SIZE:
+            return [(self.jacobian(names, tp, nb), self.jacobian(names, tm, nb))
+                    for _, _, tp, tm in shifted]
+        sets = [q for _, _, tp, tm in shifted for q in (tp, tm)]
+        stacked = {key: np.concatenate([np.broadcast_to(np.asarray(q[key]), (nb,))
+                                        for q in sets]) for key in p}
+        J = self.jacobian(names, stacked, rows)
+        return [(J[(2 * j) * nb:(2 * j + 1) * nb], J[(2 * j + 1) * nb:(2 * j + 2) * nb])
+                for j in range(k)]
 
 
 class ForceSuperposition:
