@@ -453,6 +453,86 @@ def test_blocked_foh_is_the_step_by_step_recursion_bit_for_bit(nt, kind):
         assert np.array_equal(np.moveaxis(Q[c], 0, -1), _foh_step_by_step(w, zeta, g2[c], dt))
 
 
+@pytest.mark.parametrize("shared", [True, False])
+@pytest.mark.parametrize("orders", [(0,), (0, 1, 2), (1,)])
+def test_filtered_foh_equals_the_real_recursion(shared, orders):
+    """The real-input filter form (one complex first-order lfilter per sample, mode and load,
+    the weights folded in) against the step-by-step real recursion it replaces, weighted the
+    same way, for a load common to the batch or one per sample, with modes from w dt = 0.006
+    (the series branch of phi) to w dt = 2. Tolerance 1e-10: the step-by-step recursion's own
+    round-off reaches ~2e-12 under a white-noise load at w dt = 0.006 (the next test); an
+    error of the formulas is O(1)."""
+    rng = np.random.default_rng(len(orders) + 7 * shared)
+    nb, nm, nt, dt = 3, 4, 1500, 1e-3
+    w = np.array([6.0, 54.0, 400.0, 2000.0]) * rng.uniform(0.9, 1.1, (nb, 1))
+    zeta = np.full((nb, 1), 0.05)
+    tt = np.arange(nt) * dt
+    g = np.sin(np.arange(1, nm + 1)[:, None] * 0.3 * tt) * (np.cos(7.0 * tt) + 0.5
+                                                             * np.cos(41.0 * tt + 1.0))
+    G = np.stack([g, rng.normal(size=g.shape)])  # (2, nm, nt): a smooth and a rough load
+    G = G[:, None] if shared else G[:, None] * rng.uniform(0.5, 2.0, (1, nb, 1, 1))
+    scale = rng.uniform(1.0, 2.0, (nb, 1))
+    weights = {o: rng.normal(size=(nb, nm)) for o in orders}
+    fast = decoupled._foh_filtered(w, zeta, G, dt, weights, scale)
+    for c in range(2):
+        gc = np.broadcast_to(G[c], (nb, nm, nt))
+        q, qd = _foh_step_by_step(w, zeta, gc, dt, rates=True)
+        qdd = gc - 2.0 * (zeta * w)[..., None] * qd - (w**2)[..., None] * q
+        ref = sum(np.einsum("bj,bjt->bt", weights[o], (q, qd, qdd)[o]) for o in orders)
+        ref = ref * scale
+        assert np.abs(ref).max() > 0
+        assert_allclose(fast[c], ref, rtol=0, atol=1e-10 * np.abs(ref).max())
+
+
+def test_filtered_foh_against_a_40_digit_recursion():
+    """Accuracy: the filter form and the step-by-step real recursion against the same exact
+    discretisation evaluated in 40-digit arithmetic (mpmath), mode 1 of the thesis bridge
+    (w dt = 0.006) under a white-noise load: the filter ~1e-14, the real recursion ~1e-12."""
+    mpmath = pytest.importorskip("mpmath")
+    rng = np.random.default_rng(7)
+    nt, dt, wv, zv = 1500, 1e-3, 6.0, 0.05
+    load = rng.normal(size=(1, nt))
+    w, zeta = np.array([[wv]]), np.array([[zv]])
+    fast = decoupled._foh_filtered(w, zeta, load[None, None], dt, {0: np.ones((1, 1))})[0, 0]
+    step = _foh_step_by_step(w, zeta, load[None], dt)[0, 0]
+    with mpmath.workdps(40):
+        W, Z, h = mpmath.mpf(wv), mpmath.mpf(zv), mpmath.mpf(dt)
+        wd = W * mpmath.sqrt(1 - Z**2)
+        x = (-Z * W + 1j * wd) * h
+        p1, p2 = (mpmath.exp(x) - 1) / x, (mpmath.exp(x) - 1 - x) / x**2
+        c = h / (2j * wd)
+        al, be, lam = c * (p1 - p2), c * p2, mpmath.exp(x)
+        z, ref = mpmath.mpc(0), [0.0]
+        g = [mpmath.mpf(float(v)) for v in load[0]]
+        for k in range(nt - 1):
+            z = lam * z + al * g[k] + be * g[k + 1]
+            ref.append(float(2 * z.real))
+    ref = np.array(ref)
+    scale = np.abs(ref).max()
+    assert np.abs(fast - ref).max() < 1e-13 * scale
+    assert np.abs(step - ref).max() < 1e-11 * scale
+
+
+def test_rough_responses_filter_form_equals_the_recursion(monkeypatch):
+    """rough_unit_responses on real input (the filter form) against the same call through the
+    real-arithmetic recursion (the complex-step path), deflection and a rate functional."""
+    road = thesis_profile(BRIDGE["L"], A_r=2e-6, n_harmonics=40, seed=5)
+    L, E, I, rho, zeta = (BRIDGE[k] for k in ("L", "E", "I", "rho", "zeta"))
+    E = E * np.array([0.95, 1.0, 1.07])
+    t = np.arange(0, 9.0, 0.005)
+    wts = {0: np.full((3, 6), 0.3), 1: np.linspace(0.1, 1.0, 18).reshape(3, 6) * 1e-2}
+    args = (ModalBeam(6), L, E, I, rho, zeta, [0.0, 2.5], 5.0, 17.0, t, road)
+    fast = [decoupled.rough_unit_responses(*args), decoupled.rough_unit_responses(
+        *args, weights=wts)]
+    monkeypatch.setattr(decoupled, "_FOH_FILTER", False)
+    for f, ref in zip(fast, [decoupled.rough_unit_responses(*args),
+                             decoupled.rough_unit_responses(*args, weights=wts)], strict=True):
+        assert np.abs(ref).max() > 0
+        for c in range(2):
+            assert_allclose(f[:, :, c], ref[:, :, c], rtol=0,
+                            atol=1e-12 * np.abs(ref[:, :, c]).max())
+
+
 AMP, KAPPA, PHASE = 3e-3, 2 * np.pi / 3.1, 0.8  # one harmonic: r(x) = a cos(kappa x - phi)
 
 

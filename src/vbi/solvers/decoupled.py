@@ -31,6 +31,8 @@ right to left is the mirror image, the weights times ``(-1)^(j + 1)``).
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from vbi.bridge import ModalBeam
@@ -289,6 +291,7 @@ def unit_load_responses(beam: ModalBeam, L, E, I, rho, zeta, offsets, v: float, 
 
 
 _FOH_BLOCK = 64  # time points per block of the first-order-hold recursion (in cache)
+_FOH_FILTER = True  # real input: the first-order-hold responses by lfilter (_foh_filtered)
 
 
 def foh_modal_response(w, zeta, g, dt, rates: bool = False):
@@ -390,6 +393,74 @@ def _foh_blocks(w, zeta, g, dt, rates=False, axis=0, block=_FOH_BLOCK):
         yield j0, j1, Q, QD
 
 
+def _phi12(x):
+    """``phi1 = (e^x - 1) / x`` and ``phi2 = (e^x - 1 - x) / x^2`` for complex ``x``, free of
+    cancellation: their Taylor series where ``|x| < 1/4`` (18 terms: 0.25^18 / 19! < 1e-27)."""
+    x = np.asarray(x, dtype=complex)
+    small = np.abs(x) < 0.25
+    xs = np.where(small, x, 0.0)
+    phi1, phi2, term = np.zeros_like(x), np.zeros_like(x), np.ones_like(x)
+    for k in range(18):  # x^k / (k + 1)! and x^k / (k + 2)!
+        phi1 = phi1 + term / math.factorial(k + 1)
+        phi2 = phi2 + term / math.factorial(k + 2)
+        term = term * xs
+    xl = np.where(small, 1.0, x)
+    p1 = np.expm1(xl) / xl
+    return np.where(small, phi1, p1), np.where(small, phi2, (p1 - 1.0) / xl)
+
+
+def _foh_filtered(w, zeta, G, dt, weights, scale=None):
+    """``sum_o sum_j weights[o]_bj q^(o)_cbj(t)`` of the first-order-hold responses
+    (:func:`foh_modal_response`) to the real loads ``G`` of shape ``(C, 1 or nb, nm, nt)``,
+    times ``scale`` ``(nb, 1)`` if given; real input only. Returns ``(C, nb, nt)``.
+
+    The same exact discretisation in the modal coordinate ``z = (conj(s) q - q') / (conj(s)
+    - s)`` of ``s = -zeta w + i w_d``: ``z' = s z + g / (2 i w_d)``, over a step with ``g``
+    linear ``z_{k+1} = lambda z_k + alpha g_k + beta g_{k+1}``, ``lambda = e^{s dt}``,
+    ``alpha = dt (phi1 - phi2) / (2 i w_d)``, ``beta = dt phi2 / (2 i w_d)`` (``phi`` of ``s dt``,
+    :func:`_phi12`), and ``q = 2 Re z``, ``q' = 2 Re(s z)``, ``q'' = g + 2 Re(s^2 z)``. Each
+    ``(sample, mode, load)`` is one first-order complex recursion, run by
+    :func:`scipy.signal.lfilter` with the output weight folded into its numerator. As
+    accurate as the step-by-step real recursion (both ~1e-14 of the response from a 40-digit
+    evaluation of the same recursion, mode 1 at ``w dt = 0.006``), to which it agrees to
+    round-off; several times faster (one compiled pass per row instead of ~15 array passes
+    per step).
+    """
+    from scipy.signal import lfilter  # here: importing scipy.signal takes ~1-2 s
+
+    w = np.asarray(w, dtype=float)
+    nb, nm = w.shape
+    zeta = np.broadcast_to(np.asarray(zeta, dtype=float), w.shape)
+    n_load, nbg, _, nt = G.shape
+    zw = zeta * w
+    wd = w * np.sqrt(1.0 - zeta**2)
+    s = -zw + 1j * wd
+    phi1, phi2 = _phi12(s * dt)
+    cdt = dt / (2j * wd)
+    om = sum(wt * s**o if o else wt.astype(complex) for o, wt in weights.items())
+    direct = weights.get(2)  # q'' = g + 2 Re(s^2 z): the load itself, weighted
+    if scale is not None:
+        om = om * scale
+        direct = None if direct is None else direct * scale
+    b0, b1, lam = om * cdt * phi2, om * cdt * (phi1 - phi2), np.exp(s * dt)
+    Gc = G.astype(complex) if nbg == 1 else None  # rows shared by the batch: cast once
+    out = np.empty((n_load, nb, nt))
+    Y = np.empty((nm, nt), dtype=complex)
+    for c in range(n_load):
+        for b in range(nb):
+            g = G[c, b if nbg > 1 else 0]
+            gc = Gc[c, 0] if Gc is not None else g
+            for j in range(nm):
+                # at rest at t = 0: the initial condition cancels the b0 g_0 of the first output
+                Y[j] = lfilter([b0[b, j], b1[b, j]], [1.0, -lam[b, j]], gc[j],
+                               zi=[-b0[b, j] * g[j, 0]])[0]
+            y = 2.0 * Y.real.sum(axis=0)
+            if direct is not None:
+                y += direct[b] @ g
+            out[c, b] = y
+    return out
+
+
 def rough_unit_responses(beam: ModalBeam, L, E, I, rho, zeta, offsets, v: float, x: float,
                          t: np.ndarray, road, *, weights: dict | None = None,
                          entry: float = 0.0, direction: int = 1, window=None) -> np.ndarray:
@@ -422,6 +493,8 @@ def rough_unit_responses(beam: ModalBeam, L, E, I, rho, zeta, offsets, v: float,
     Lr = float(np.real(L[0]))
     common_span = not np.iscomplexobj(L) and bool(np.all(L == Lr))
     rates = any(o > 0 for o in weights)
+    # real input: the filter form; complex (a complex step): the real-arithmetic recursion
+    real = not np.iscomplexobj(np.zeros(0, dtype)) and _FOH_FILTER
     for a, d in enumerate(offsets):
         xa, u = axle_path(t, float(d), v, entry, direction, Lr)
         on = (xa >= 0.0) & (xa <= Lr)
@@ -440,6 +513,10 @@ def rough_unit_responses(beam: ModalBeam, L, E, I, rho, zeta, offsets, v: float,
         G = np.stack([shp * force if shared else F * (shp * force) for force in forces])
         if shared:
             G = G[:, None]  # (2, 1, nm, nt): broadcasts over the batch
+        if real:  # the modal recursions as linear filters (:func:`_foh_filtered`)
+            out[:, a] = np.moveaxis(_foh_filtered(w, zeta[:, None], G, dt, weights,
+                                                  F[..., 0] if shared else None), 0, 1)
+            continue
         zw2 = 2.0 * (zeta[:, None] * w)[..., None] if rates else None
         for j0, j1, Q, QD in _foh_blocks(w, zeta[:, None], G, dt, rates=rates, axis=1):
             for c in range(2):  # Q[c]: (n, nb, nm), time-major like the whole-history loop
