@@ -135,10 +135,16 @@ CAL = {  # quick cases of the dominant memory patterns
 @pytest.mark.parametrize("name", list(CAL))
 def test_predicted_memory_is_an_upper_estimate_within_a_small_factor(name):
     """Predicted peak vs the traced peak (tracemalloc sees numpy's allocations): between 1x
-    and 10x (measured 1.2x-5x when written)."""
+    and 10x (measured 1.2x-5x when written). A first run beforehand imports what the method
+    imports lazily (a module's own allocations are not the method's), then the decoupled
+    solver's kept sin/cos tables are emptied so that the traced run builds them again."""
+    from vbi.solvers import decoupled
+
     case, method = CAL[name]
     case = validate_case(dict(case, methods=[method]))
     predicted = sum(p.memory for p in limits.method_needs(case, method))
+    run_method(case, method)
+    decoupled._TRIG_CACHE.clear()
     tracemalloc.start()
     try:
         run_method(case, method)

@@ -182,6 +182,7 @@ class Dims:
     n_interval: int
     basis_random: bool  # a random parameter moves the decoupled unit responses
     basis_interval: bool  # an interval parameter does
+    n_interval_basis: int = 0  # how many interval parameters move the unit responses
     geometry_random: bool = False  # a random parameter moves the contact geometry (L, S)
     geometry_interval: bool = False
     force_superposition: bool = False  # coupled, one moving force: linear in it
@@ -240,6 +241,7 @@ def case_dims(case: Mapping) -> Dims:
         solver=case.get("solver", "decoupled"),
         n_random=len(case.get("random") or {}), n_interval=len(case.get("interval") or {}),
         basis_random=bool(rnd & basis), basis_interval=bool(itv & basis),
+        n_interval_basis=len(itv & basis),
         geometry_random=bool(rnd & geometry), geometry_interval=bool(itv & geometry),
         force_superposition=(len(axles) == 1 and not (road or {}).get("random")
                              and all(q.contact == "single_point" or q.vehicle.n_dof == 0
@@ -269,14 +271,16 @@ def _size_key(d: Dims, other_ratio: float, other_key: str) -> str:
 
 def model_parts(d: Dims, batch: float, *, varies: bool, complex_step: bool = False,
                 sensitivities: int = 0, pairs: int = 0, histories: bool = False,
-                batch_key: str | None = None) -> list[Need]:
+                batch_key: str | None = None, distinct: float | None = None) -> list[Need]:
     """Memory of one model call on ``batch`` samples (:meth:`vbi.model.Model.response`,
     ``jacobian``, ``hessian``): ``varies`` = the unit responses (decoupled) or the geometry
     (coupled) differ per sample; ``complex_step``: complex arithmetic (decoupled
     sensitivities); ``sensitivities``/``pairs``: DDM directions (coupled). The parts that grow
     with the batch are attributed to ``batch_key`` when the method's batch grows with a key
     (vertices: ``interval``; swarms: ``samples.pso_particles``), else to the time grid or the
-    modes like the rest.
+    modes like the rest. ``distinct``: how many of the batch's samples have distinct unit
+    responses (decoupled: each distinct row of basis parameters is computed once; default
+    all of them).
 
     Decoupled (:mod:`vbi.solvers.decoupled`): unit responses ``(nbb, n_c, nt)``, the forced
     modal terms (~6 ``(n_modes, nt)`` arrays), the blocked free-vibration sums (~2 bytes per
@@ -293,7 +297,7 @@ def model_parts(d: Dims, batch: float, *, varies: bool, complex_step: bool = Fal
     mkey = _size_key(d, nm / 10.0, "bridge.n_modes")
     parts = []
     if d.solver == "decoupled":
-        nbb = batch if varies else 1.0
+        nbb = (batch if distinct is None else min(batch, distinct)) if varies else 1.0
         per = (0.25 * nm if varies else 0.0) + (4.0 * nm if d.rough else 0.0) + (
             5.0 * nm if complex_step else 0.0)
         parts.append(Need(batch_key or d.time_key,
@@ -397,12 +401,14 @@ def _mcsm_interval(case, d, shards):
 
 
 def _jacobian_parts(d: Dims, k: int, key: str, *, batch: float = 1.0, varies: bool,
-                    second: bool = False) -> list[Need]:
+                    second: bool = False, distinct: float | None = None) -> list[Need]:
     """Exact first (and second) derivatives in ``k`` parameters at ``batch`` points; the
-    batch-proportional memory is attributed to ``key``."""
+    batch-proportional memory is attributed to ``key``; ``distinct`` as in
+    :func:`model_parts` for the ``batch * k`` complex-step rows."""
     if d.solver == "decoupled":  # complex step: a batch of k; second order: 2k of them
         # complex step: every parameter is a complex array, so the basis is per row
-        parts = model_parts(d, batch * k, varies=True, complex_step=True, batch_key=key)
+        parts = model_parts(d, batch * k, varies=True, complex_step=True, batch_key=key,
+                            distinct=distinct)
         out = batch * k * (k if second else 1)
         parts.append(Need(key, 3.0 * _F8 * d.nt * out, what="derivative histories"))
         runs = batch * k * (1 + (2 * k if second else 0))
@@ -435,8 +441,12 @@ def _iam(case, d, shards):
 @register("vertex", output=_rows(4))
 def _vertex(case, d, shards):
     V = 2.0 ** d.n_interval
-    parts = model_parts(d, V, varies=d.interval_varies, batch_key="interval")
-    parts += _jacobian_parts(d, d.n_interval, "interval", batch=V, varies=d.interval_varies)
+    # decoupled: the vertices share 2^(interval bridge parameters) unit responses; of the
+    # complex-step rows of the monotonicity check, those along a mass share them too
+    Vb = 2.0 ** d.n_interval_basis
+    parts = model_parts(d, V, varies=d.interval_varies, batch_key="interval", distinct=Vb)
+    parts += _jacobian_parts(d, d.n_interval, "interval", batch=V, varies=d.interval_varies,
+                             distinct=Vb + V * d.n_interval_basis)
     parts.append(Need("interval", 2.0 * _F8 * d.nt * V, what=f"{V:.3g} vertex responses"))
     parts.append(_evals("interval", V, d, f"2^{d.n_interval} vertices"))
     return parts
