@@ -8,3 +8,9 @@
 # those jobs makes `snakemake -j2 <target>` resume where it stopped instead of stopping with
 # "IncompleteFilesException".
 rerun-incomplete: true
+#
+# scheduler: greedy. Snakemake's default ("ilp") solves an integer program with CBC each time
+# it picks jobs among the ready ones; with ~150 jobs on two cores that was measured to cost
+# the main Snakemake process ~140 s of CPU in a 13-minute full run, CPU the solver jobs then
+# lack. The greedy pick (highest priority first, here the longest solver jobs) needs none.
+scheduler: greedy

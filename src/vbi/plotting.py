@@ -74,6 +74,9 @@ def save_figure(fig: Figure, png: str | os.PathLike, pdf: str | os.PathLike | No
             meta_png["Title"] = title
         _atomic_savefig(fig, Path(png), "png", meta_png)
         if pdf is not None:
+            # the layout the PNG's draw computed, kept for the PDF (constrained layout would
+            # measure every text again: about a third of the time of a figure)
+            fig.set_layout_engine("none")
             meta_pdf = {"CreationDate": None, "ModDate": None, "Producer": None,
                         "Creator": None}
             if title:

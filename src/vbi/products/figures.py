@@ -125,10 +125,10 @@ def render_envelopes(spec, paths, out, vbi_version) -> None:
                 ax.fill_between(t, f * lo, f * hi, color=colour, alpha=0.25, lw=0,
                                 label=f"{label_of(o)} bounds")
             else:
-                style = "o" if t.size < 50 else "-"
-                ax.plot(t, f * lo, style, color=colour, lw=1.0, ms=3, ls="--",
+                marker = "o" if t.size < 50 else None
+                ax.plot(t, f * lo, marker=marker, color=colour, lw=1.0, ms=3, ls="--",
                         label=f"{label_of(o)} lower / upper")
-                ax.plot(t, f * hi, style, color=colour, lw=1.0, ms=3, ls="--")
+                ax.plot(t, f * hi, marker=marker, color=colour, lw=1.0, ms=3, ls="--")
         if spec.get("nominal"):
             ds = res.file(spec, case, spec["nominal"])
             var = str(ds.attrs.get("quantity", "deflection"))

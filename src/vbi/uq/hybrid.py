@@ -484,12 +484,13 @@ def hsm(model, random_std: Mapping[str, float], dy: Mapping[str, float], *,
             cov = s2 / sw - mB[:, None] * mB[None]
         mean_B = B0 + mB
         # reduce over the outer samples in chunks: memory O(chunk * nt)
+        cov2 = cov.reshape(n_c * n_c, nt)
         for y in _outer_chunks(model, dy, n_outer, seed, lo_o, hi_o, batch_size):
             Co = sp.coefficients(y)  # (chunk, n_c)
-            var = np.zeros((Co.shape[0], nt))
-            for c in range(n_c):  # c^T cov c without a (n_o, n_c, n_c, nt) temporary
-                var += Co[:, c:c + 1] * (Co @ cov[c])
-            reduce(Co @ mean_B, np.sqrt(np.maximum(var, 0.0)))
+            # c^T cov c as one product: the outer products of c against the flattened cov
+            var = (Co[:, :, None] * Co[:, None, :]).reshape(-1, n_c * n_c) @ cov2
+            np.maximum(var, 0.0, out=var)
+            reduce(Co @ mean_B, np.sqrt(var, out=var))
     else:  # the nested loop itself, several outer samples per model call
         from vbi.limits import NESTED_BATCH
 
