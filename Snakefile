@@ -19,6 +19,13 @@ from pathlib import Path
 # inherit these (set only where the user has not chosen).
 for _var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
     os.environ.setdefault(_var, "1")
+# glibc serves allocations above its mmap threshold (at most 32 MiB) with fresh pages that
+# the kernel zero-fills on first touch and takes back on free: the solvers' large batch
+# arrays then cost page faults on every allocation (up to a quarter of a Monte Carlo or HSM
+# job, mostly system time). Below 512 MiB from the heap, kept up to 1 GiB when freed: the
+# same peak memory, reused.
+os.environ.setdefault("MALLOC_MMAP_THRESHOLD_", str(512 * 2**20))
+os.environ.setdefault("MALLOC_TRIM_THRESHOLD_", str(2**30))
 
 from snakemake.utils import min_version, validate
 

@@ -1,8 +1,10 @@
 """Wall time of every study target at full size: `snakemake -j2 <study>` one after another in
-a fresh working directory, then `all` (which then only renders results/SUMMARY.md).
+a fresh working directory, then `all` (which then only renders results/SUMMARY.md); with
+``--fresh-all`` first `snakemake -j2 all` alone in another fresh directory (the main job as a
+user runs it: every study's jobs scheduled together).
 
     python benchmarks/bench_targets.py WORKDIR [--configfile F ...] [--cores 2]
-                                       [--out timings.json]
+                                       [--fresh-all] [--out timings.json]
 
 WORKDIR must not exist (nothing is overwritten). Prints a Markdown table (target, jobs, wall
 time, the machine's load average before and after) and, with ``--out``, writes the figures
@@ -48,6 +50,8 @@ def main(argv=None) -> None:
     ap.add_argument("workdir", type=Path)
     ap.add_argument("--configfile", nargs="+", default=[str(ROOT / "config" / "config.yaml")])
     ap.add_argument("--cores", type=int, default=2)
+    ap.add_argument("--fresh-all", action="store_true",
+                    help="first `all` alone in WORKDIR/all (then the studies in WORKDIR/studies)")
     ap.add_argument("--out", type=Path)
     args = ap.parse_args(argv)
     if args.workdir.exists():
@@ -57,9 +61,18 @@ def main(argv=None) -> None:
     for c in configfiles:
         studies.update((yaml.safe_load(Path(c).read_text()) or {}).get("studies") or {})
     args.workdir.mkdir(parents=True)
+    fresh = None
+    by_study = args.workdir
+    if args.fresh_all:
+        (args.workdir / "all").mkdir()
+        fresh = _run("all", args.workdir / "all", configfiles, args.cores)
+        print(f"all (fresh directory): {fresh['jobs']} jobs, {fresh['wall_s'] / 60:.1f} min",
+              flush=True)
+        by_study = args.workdir / "studies"
+        by_study.mkdir()
     rows = []
     for target in [*studies, "all"]:
-        rows.append(_run(target, args.workdir, configfiles, args.cores))
+        rows.append(_run(target, by_study, configfiles, args.cores))
         r = rows[-1]
         print(f"{target}: {r['jobs']} jobs, {r['wall_s'] / 60:.1f} min", flush=True)
     total = sum(r["wall_s"] for r in rows)
@@ -68,12 +81,16 @@ def main(argv=None) -> None:
         print(f"| `{r['target']}` | {r['jobs']} | {r['wall_s'] / 60:.1f} min | "
               f"{r['load_before']:.1f} / {r['load_after']:.1f} |")
     print(f"| total | {sum(r['jobs'] for r in rows)} | {total / 60:.1f} min | |")
+    if fresh is not None:
+        print(f"| `all` alone, fresh directory | {fresh['jobs']} | {fresh['wall_s'] / 60:.1f} min "
+              f"| {fresh['load_before']:.1f} / {fresh['load_after']:.1f} |")
     if args.out:
-        args.out.write_text(json.dumps({
-            "machine": f"{platform.machine()}, {os.cpu_count()} CPUs, Python "
-                       f"{platform.python_version()}", "cores": args.cores,
-            "configfiles": [Path(c).name for c in configfiles], "targets": rows},
-            indent=1) + "\n", encoding="utf-8")
+        out = {"machine": f"{platform.machine()}, {os.cpu_count()} CPUs, Python "
+                          f"{platform.python_version()}", "cores": args.cores,
+               "configfiles": [Path(c).name for c in configfiles], "targets": rows}
+        if fresh is not None:
+            out["all_fresh"] = fresh
+        args.out.write_text(json.dumps(out, indent=1) + "\n", encoding="utf-8")
 
 
 if __name__ == "__main__":

@@ -51,10 +51,14 @@ def targets_table(timings: dict) -> str:
                     f"{kinds.count('table')} | {kinds.count('figure')} | "
                     + (f"{r['wall_s'] / 60:.1f} min ({r['jobs']} jobs) |" if r else "not timed |"))
     total = sum(r["wall_s"] for r in timings["targets"])
-    rows.append(f"| `all` | every study, then `results/SUMMARY.md` | | | | | | {total / 60:.1f} "
-                "min in all |")
+    fresh = timings.get("all_fresh")
+    rows.append("| `all` | every study, then `results/SUMMARY.md` | | | | | | "
+                + (f"**{fresh['wall_s'] / 60:.1f} min** ({fresh['jobs']} jobs, a fresh "
+                   f"directory); {total / 60:.1f} min " if fresh else f"{total / 60:.1f} min ")
+                + "the targets one after another |")
     return ("\n".join(rows) + f"\n\nTimes measured on {timings['machine']} "
-            f"(`benchmarks/bench_targets.py`, the targets one after another).\n")
+            "(`benchmarks/bench_targets.py --fresh-all`: `snakemake -j2 all` alone in a fresh "
+            "directory, then the targets one after another in another).\n")
 
 
 def _replace(text: str, name: str, block: str) -> str:
