@@ -226,8 +226,10 @@ HOSTILE = [
         {"samples.pso_iterations": 10**10, "times": [1.0]}, method="lhnpso", level="method"),
     Bad("lhs_1e9", "case.samples.mc", {"samples.mc": 10**9, "sampler": "lhs"}, method="mcsm",
         level="method"),
+    # 2^16 vertices of a 200-step history (each distinct bridge is computed once, so on the
+    # 40-step base grid the 16 bridges' vertices would fit the budget)
     Bad("vertex_2_16", "case.interval",
-        {"vehicle": HC, "random": {}, "interval": {k: {"icr": 0.1} for k in (
+        {"vehicle": HC, "random": {}, "dt": 0.01, "interval": {k: {"icr": 0.1} for k in (
             "m1", "m2", "m_v", "I_v", "k_s1", "k_s2", "k_t1", "k_t2", "c_s1", "c_s2", "c_t1",
             "c_t2", "E", "I", "rho", "zeta")}}, method="vertex", level="method"),
     # ---- files that are not plain YAML ----------------------------------------------------

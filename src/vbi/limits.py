@@ -279,8 +279,8 @@ def model_parts(d: Dims, batch: float, *, varies: bool, complex_step: bool = Fal
     with the batch are attributed to ``batch_key`` when the method's batch grows with a key
     (vertices: ``interval``; swarms: ``samples.pso_particles``), else to the time grid or the
     modes like the rest. ``distinct``: how many of the batch's samples have distinct unit
-    responses (decoupled: each distinct row of basis parameters is computed once; default
-    all of them).
+    responses (decoupled: each distinct row of basis parameters is computed once, its
+    per-mode histories with it, and repeated into the batch; default all of them).
 
     Decoupled (:mod:`vbi.solvers.decoupled`): unit responses ``(nbb, n_c, nt)``, the forced
     modal terms (~6 ``(n_modes, nt)`` arrays), the blocked free-vibration sums (~2 bytes per
@@ -297,14 +297,16 @@ def model_parts(d: Dims, batch: float, *, varies: bool, complex_step: bool = Fal
     mkey = _size_key(d, nm / 10.0, "bridge.n_modes")
     parts = []
     if d.solver == "decoupled":
-        nbb = (batch if distinct is None else min(batch, distinct)) if varies else 1.0
+        nbb = batch if varies else 1.0  # unit responses returned, one row per sample
+        # computed: each distinct row once (their per-mode histories), then repeated
+        nbd = min(nbb, distinct) if distinct is not None else nbb
         per = (0.25 * nm if varies else 0.0) + (4.0 * nm if d.rough else 0.0) + (
             5.0 * nm if complex_step else 0.0)
         parts.append(Need(batch_key or d.time_key,
                           c * _F8 * nt * (nbb * d.n_coef + 2.0 * batch),
                           what="unit responses and response histories"))
         parts.append(Need(mkey, c * _F8 * nt * 6.0 * nm, what="modal time histories"))
-        parts.append(Need(batch_key or mkey, c * _F8 * nt * nbb * per,
+        parts.append(Need(batch_key or mkey, c * _F8 * nt * nbd * per,
                           what="modal time histories of every sample"))
     else:
         levels = 1.0 + sensitivities + pairs + ((na + d.n_dof) if histories else 0.0)
