@@ -49,7 +49,6 @@ class _Dense:
         # predictor [u~, v~, 0] = Z Pred (Eqs A.1-A.2 without the new acceleration)
         self.Pred = np.block([[I, 0 * I, 0 * I], [dt * I, I, 0 * I],
                               [c1 * I, c2 * I, 0 * I]])
-        self.Cr = np.concatenate([S.bdt2 * I, S.gdt * I, I], axis=1)  # (N, 3N)
 
         def blockdiag(b_diag, v_mat):  # (.., nm, b), (.., n, n, b) -> (B, .., N, N)
             bd, vm = _per(b_diag, B), _per(v_mat, B)
