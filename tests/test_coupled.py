@@ -556,8 +556,8 @@ def test_model_derivatives_one_run_equals_separate_calls(batch):
     """Model.derivatives (one coupled run: response, first-order DDM and the asked
     second-order pairs) gives the numbers of Model.response, .jacobian and .hessian called
     one by one: the full block, a mixed random x interval list of pairs, first order only;
-    the composed path of a model without it (vbi.model.taylor_terms) gives them too."""
-    from vbi.model import taylor_terms
+    the composed path of a model without it (vbi.uq.perturbation.taylor_terms) gives them too."""
+    from vbi.uq.perturbation import taylor_terms
 
     model = fe_half_car_model()
     names = list(RANDOM5 + INTERVAL5)

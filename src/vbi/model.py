@@ -341,31 +341,22 @@ class Model:
         names = list(names)
         if ROAD_SEED in names:
             raise ValueError(f"{ROAD_SEED}: not a sensitivity parameter (an integer seed)")
+        p, nb = self._params(theta)
         one_run = getattr(self.engine, "derivatives", None)
         if one_run is not None and names:
-            return one_run(names, *self._params(theta), second)
-        return _composed(self, names, theta, second)
+            return one_run(names, p, nb, second)
+        W, J = self.engine.response(p, nb), self.engine.jacobian(names, p, nb)
+        if second is False:
+            return W, J, None
+        H = self.engine.hessian(names, p, nb)
+        return W, J, (H if second is True else select_pairs(H, names, second))
 
 
-def taylor_terms(model, names: Sequence[str], theta: Mapping | None = None,
-                 second: bool | Sequence[tuple[str, str]] = False):
-    """``(W, J, H)`` as :meth:`Model.derivatives` for any model with ``response``,
-    ``jacobian`` and ``hessian`` (e.g. a quantity of interest of :mod:`vbi.uq.qoi`), from
-    those three calls; a :class:`Model` answers by its own :meth:`Model.derivatives`."""
-    if isinstance(model, Model):
-        return model.derivatives(names, theta, second)
-    return _composed(model, list(names), theta, second)
-
-
-def _composed(model, names, theta, second):
-    W, J = model.response(theta), model.jacobian(names, theta)
-    if second is False:
-        return W, J, None
-    H = model.hessian(names, theta)
-    if second is True:
-        return W, J, H
-    idx = [(names.index(a), names.index(b)) for a, b in second]
-    return W, J, np.stack([H[:, i, j] for i, j in idx], axis=1)
+def select_pairs(H, names: Sequence[str], pairs) -> np.ndarray:
+    """Entries ``(a, b)`` of a symmetric ``(batch, k, k, ...)`` block over ``names``:
+    ``(batch, n_pairs, ...)`` in the order of ``pairs``."""
+    idx = [(names.index(a), names.index(b)) for a, b in pairs]
+    return np.stack([H[:, i, j] for i, j in idx], axis=1)
 
 
 def _col(a):

@@ -528,7 +528,7 @@ def rough_unit_responses(beam: ModalBeam, L, E, I, rho, zeta, offsets, v: float,
     common_span = not np.iscomplexobj(L) and bool(np.all(L == Lr))
     rates = any(o > 0 for o in weights)
     # real input: the filter form; complex (a complex step): the real-arithmetic recursion
-    real = not np.iscomplexobj(np.zeros(0, dtype)) and _FOH_FILTER
+    real = np.dtype(dtype).kind != "c" and _FOH_FILTER
     for a, d in enumerate(offsets):
         xa, u = axle_path(t, float(d), v, entry, direction, Lr)
         on = (xa >= 0.0) & (xa <= Lr)

@@ -56,6 +56,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from vbi.uq.moments import StreamingMoments
+from vbi.uq.perturbation import taylor_terms
 
 
 @dataclass
@@ -92,8 +93,6 @@ def perturbation_terms(model, random_std: Mapping[str, float], dy: Mapping[str, 
         return (W, np.einsum("c,ict->it", c0, dB), dc @ B0,
                 np.einsum("jc,ict->ijt", dc, dB))
     names = rn + yn
-    from vbi.model import taylor_terms
-
     W, J, H = taylor_terms(model, names, at, [(a, b) for a in rn for b in yn])
     kr = len(rn)
     J = J[0]
@@ -194,8 +193,6 @@ def inner_moments(model, random_std: Mapping[str, float], y: Mapping[str, np.nda
     ``(n_y, nt)`` each. First order: ``W(y)`` and ``sum_i sigma_i^2 (dW/dx_i(y))^2``."""
     names = list(random_std)
     sig = np.array([float(random_std[k]) for k in names])[None, :, None]
-    from vbi.model import taylor_terms
-
     W, J, H = taylor_terms(model, names, y, order == 2)
     W = W.real
     var = np.sum((J * sig) ** 2, axis=1)

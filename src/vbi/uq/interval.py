@@ -24,6 +24,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from vbi.uq.perturbation import taylor_terms
 from vbi.uq.pso import at_times, maximize, minimize
 
 
@@ -43,8 +44,8 @@ def half_widths(model, icr: Mapping[str, float]) -> dict[str, float]:
 def iam(model, dy: Mapping[str, float], at: Mapping | None = None) -> IntervalResult:
     """Interval analysis method, Eqs 3.4-3.8 (first order, absolute sensitivities)."""
     names = list(dy)
-    Wc = model.response(at)[0].real
-    J = model.jacobian(names, at)[0]
+    W, J, _ = taylor_terms(model, names, at)
+    Wc, J = W[0].real, J[0]
     w = np.sum(np.abs(J) * np.array([dy[k] for k in names])[:, None], axis=0)
     return IntervalResult(Wc - w, Wc + w, Wc, {"half_width": w, "gradient": J})
 
@@ -65,10 +66,13 @@ def vertex(model, dy: Mapping[str, float], check_monotone: bool = True) -> Inter
     decoupled response is in every mass).
     """
     V = vertices(model, dy)
-    W = model.response(V).real
+    if check_monotone:
+        W, J, _ = taylor_terms(model, list(dy), V)  # J: (2^m, k, nt)
+        W = W.real
+    else:
+        W = model.response(V).real
     info = {"n_vertices": W.shape[0]}
     if check_monotone:
-        J = model.jacobian(list(dy), V)  # (2^m, k, nt)
         same = np.all(J >= 0, axis=0) | np.all(J <= 0, axis=0)  # (k, nt)
         info["monotone"] = np.all(same, axis=0)
     return IntervalResult(W.min(0), W.max(0), 0.5 * (W.min(0) + W.max(0)), info)

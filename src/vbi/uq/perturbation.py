@@ -22,10 +22,31 @@ source of error.
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 
 import numpy as np
+
+
+def taylor_terms(model, names: Sequence[str], theta: Mapping | None = None,
+                 second: bool | Sequence[tuple[str, str]] = False):
+    """``(W, J, H)``: the response ``(batch, n_out)``, its first derivatives ``(batch, k,
+    n_out)`` and second derivatives (``None``; the symmetric ``(batch, k, k, n_out)`` block for
+    ``second=True``; ``(batch, n_pairs, n_out)`` for a list of name pairs), from the model's own
+    ``derivatives`` where it has one (:meth:`vbi.model.Model.derivatives`: the coupled solver's
+    DDM levels in one run), else from its ``response``, ``jacobian`` and ``hessian`` (e.g. a
+    quantity of interest)."""
+    names = list(names)
+    if hasattr(model, "derivatives"):
+        return model.derivatives(names, theta, second)
+    W, J = model.response(theta), model.jacobian(names, theta)
+    if second is False:
+        return W, J, None
+    H = model.hessian(names, theta)
+    if second is True:
+        return W, J, H
+    idx = [(names.index(a), names.index(b)) for a, b in second]
+    return W, J, np.stack([H[:, i, j] for i, j in idx], axis=1)
 
 
 @dataclass
@@ -43,12 +64,12 @@ def rvfmm(model, random_std: Mapping[str, float], order: int = 1,
         raise ValueError(f"order must be 1 or 2, got {order}")
     names = tuple(random_std)
     sig = np.array([float(random_std[k]) for k in names])[:, None]
-    W0 = model.response(at)[0].real
-    J = model.jacobian(names, at)[0]
+    W, J, H = taylor_terms(model, names, at, order == 2)
+    W0, J = W[0].real, J[0]
     var = np.sum((J * sig) ** 2, axis=0)
     mean = W0
     if order == 2:
-        H = model.hessian(names, at)[0]
+        H = H[0]
         s2 = sig[:, 0] ** 2
         mean = W0 + 0.5 * np.einsum("iit,i->t", H, s2)
         var = var + 0.5 * np.einsum("ijt,i,j->t", H**2, s2, s2)
